@@ -60,10 +60,11 @@ children_of() {
 	done
 }
 
-# start: a game in a fresh home, 80x24; after rbt ends, the shell says so
-# and stays, so the terminal it left behind can be looked at.
+# start: a game in a fresh home (the last one's with KEEP_HOME=1), 80x24;
+# after rbt ends, the shell says so and stays, so the terminal it left
+# behind can be looked at.
 start() {
-	rm -rf "$tmp/home"
+	[ "${KEEP_HOME:-0}" = 1 ] || rm -rf "$tmp/home"
 	mkdir -p "$tmp/home"
 	t -f /dev/null new-session -d -s game -x 80 -y 24 \
 	    "env XDG_CONFIG_HOME=$tmp/home/c XDG_DATA_HOME=$tmp/home/d \

@@ -20,6 +20,7 @@
 #include "../physics/airfoil.h"
 #include "../physics/perf.h"
 #include "commands.h"
+#include "recovery.h"
 #include "report.h"
 
 static const struct design *open_or_say(struct session *s)
@@ -294,6 +295,7 @@ enum cmd_status cmd_save(struct session *s, const struct cmd_call *c)
 {
 	const struct design *d = open_or_say(s);
 	char path[4200], err[4400];
+	bool kept;
 
 	if (d == NULL)
 		return CMD_ERROR;
@@ -318,8 +320,12 @@ enum cmd_status cmd_save(struct session *s, const struct cmd_call *c)
 		    "tries elsewhere)", err);
 		return CMD_ERROR;
 	}
+	/* Saved, the copy kept when the game stopped has done its work. */
+	kept = session_recovered_from(s)[0] != '\0' &&
+	    recovery_drop(session_recovered_from(s), err, sizeof err);
 	session_design_saved(s, path);
-	session_printf(s, "Saved %s to %s.", d->name, path);
+	session_printf(s, "Saved %s to %s.%s", d->name, path, kept ?
+	    " The copy kept when the game stopped is dropped." : "");
 	return CMD_OK;
 }
 

@@ -440,6 +440,11 @@ static enum cmd_status verb_start(struct session *s, const char *which)
 	return CMD_OK;
 }
 
+enum cmd_status cmd_mission_begin(struct session *s, const char *id)
+{
+	return verb_start(s, id);
+}
+
 static enum cmd_status verb_requirements(struct session *s)
 {
 	const struct mission *m = mission_or_say(s);

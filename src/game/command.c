@@ -125,6 +125,17 @@ static const struct cmd_entry table[] = {
 	  "replaced whole or not at all.",
 	  0, 1, cmd_save, NULL, CMD_ARG_NONE, CMD_ARG_NONE,
 	  "designing" },
+	{ "recover", "[N|list|discard [N|all]]",
+	  "open a design kept unsaved when the game stopped",
+	  "When the game is stopped from outside (the SSH link drops, the "
+	  "window closes, SIGTERM), a design with unsaved changes is kept in "
+	  "$XDG_STATE_HOME/rbt/recovery and offered at the next start. "
+	  "'recover' opens the newest as it was, still unsaved, with its "
+	  "mission; 'recover N' the Nth of 'recover list'; 'recover discard' "
+	  "drops the newest (or N, or all). A kept design stays until it is "
+	  "saved or dropped.",
+	  0, 2, cmd_recover, NULL, CMD_ARG_NONE, CMD_ARG_NONE,
+	  "designing" },
 	{ "design", "",
 	  "what the open design holds",
 	  "The open design: its name, file, and every part with its id, type, "

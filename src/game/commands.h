@@ -51,6 +51,11 @@ enum cmd_status cmd_redo(struct session *s, const struct cmd_call *c);
 
 /* cmd_mission.c */
 enum cmd_status cmd_mission(struct session *s, const struct cmd_call *c);
+/* `mission start ID`: the mission on, its flawed start open. */
+enum cmd_status cmd_mission_begin(struct session *s, const char *id);
+
+/* cmd_recover.c */
+enum cmd_status cmd_recover(struct session *s, const struct cmd_call *c);
 
 /* cmd_plot.c */
 enum cmd_status cmd_plot(struct session *s, const struct cmd_call *c);

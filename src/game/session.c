@@ -42,6 +42,7 @@ struct session {
 	char design_path[4096];       /* where it was opened or saved; "" */
 	bool dirty;
 	bool quit_warned;             /* told of unsaved changes at a quit */
+	char recovered_from[4200];    /* the recovery file it came from; "" */
 	struct design *undo[UNDO_MAX], *redo[UNDO_MAX];
 	int n_undo, n_redo;
 	struct flight_run *flight;    /* the flight being flown, or NULL */
@@ -412,9 +413,24 @@ void session_open_design(struct session *s, const struct design *d,
 	s->design = copy_design(d);
 	snprintf(s->design_path, sizeof s->design_path, "%s", path);
 	s->dirty = false;
+	s->recovered_from[0] = '\0';
 	clear_steps(s->undo, &s->n_undo);
 	clear_steps(s->redo, &s->n_redo);
 	session_emit(s, EVENT_DESIGN_CHANGED, 0.0, "another design is open");
+}
+
+void session_open_recovered(struct session *s, const struct design *d,
+    const char *path, const char *recovery_file)
+{
+	session_open_design(s, d, path);
+	s->dirty = true;
+	snprintf(s->recovered_from, sizeof s->recovered_from, "%s",
+	    recovery_file);
+}
+
+const char *session_recovered_from(const struct session *s)
+{
+	return s->recovered_from;
 }
 
 void session_change_design(struct session *s, const struct design *d)
@@ -471,6 +487,7 @@ void session_design_saved(struct session *s, const char *path)
 {
 	snprintf(s->design_path, sizeof s->design_path, "%s", path);
 	s->dirty = false;
+	s->recovered_from[0] = '\0';
 }
 
 void session_note_failed_load(struct session *s, const char *path)

@@ -157,6 +157,13 @@ bool session_design_dirty(const struct session *s);
 void session_open_design(struct session *s, const struct design *d,
     const char *path);
 
+/* Opens d as session_open_design() does, from the recovery file named,
+ * with its changes still unsaved; session_recovered_from() names that file
+ * ("" for any other design) until it is saved or another is opened. */
+void session_open_recovered(struct session *s, const struct design *d,
+    const char *path, const char *recovery_file);
+const char *session_recovered_from(const struct session *s);
+
 /* Replaces the design with d (copied) as one step that undo takes back.
  * The caller has checked d (design_check()). */
 void session_change_design(struct session *s, const struct design *d);

@@ -1,8 +1,9 @@
 /*
  * Where a player's own files live: $XDG_DATA_HOME/rbt (by default
  * ~/.local/share/rbt), as the XDG base directory specification says for
- * user data. Designs go in its designs/ folder. No I/O but creating the
- * folders when asked.
+ * user data. Designs go in its designs/ folder. State a session leaves for
+ * the next goes under $XDG_STATE_HOME/rbt. No I/O but creating the folders
+ * when asked.
  */
 #ifndef RBT_USERDIR_H
 #define RBT_USERDIR_H
@@ -16,7 +17,12 @@
  * not an absolute path is ignored, as the specification says. */
 bool userdir_path(const char *sub, char *buf, size_t size);
 
-/* The same, creating the folders (mode 0700) that are missing; false with
+/* The same under $XDG_STATE_HOME/rbt (by default ~/.local/state/rbt): what
+ * a session leaves for the next, the text mode's history and the recovery
+ * file. */
+bool userdir_state_path(const char *sub, char *buf, size_t size);
+
+/* The data folder's path, creating the folders (mode 0700) that are missing; false with
  * "PATH: reason" in err when one cannot be made. */
 bool userdir_make(const char *sub, char *buf, size_t size, char *err,
     size_t err_size);

@@ -1,6 +1,7 @@
 /* The text mode: see text.h. */
 #include "text.h"
 
+#include <signal.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,7 +12,9 @@
 #include <readline/readline.h>
 
 #include "../game/command.h"
+#include "../game/recovery.h"
 #include "../model/fileio.h"
+#include "../model/userdir.h"
 #include "../version.h"
 
 #define HISTORY_LINES 1000
@@ -28,15 +31,9 @@ static void print_line(void *user, enum session_line kind, const char *line)
  * directory. False when there is no home to put it in. */
 static bool history_path(char *out, size_t n)
 {
-	const char *state = getenv("XDG_STATE_HOME");
-	const char *home = getenv("HOME");
 	char dir[4096], err[4200];
 
-	if (state != NULL && state[0] == '/')
-		snprintf(dir, sizeof dir, "%s/rbt", state);
-	else if (home != NULL && home[0] != '\0')
-		snprintf(dir, sizeof dir, "%s/.local/state/rbt", home);
-	else
+	if (!userdir_state_path("", dir, sizeof dir))
 		return false;
 	if (!fileio_make_dirs(dir, err, sizeof err))
 		return false;     /* no history then; the game goes on */
@@ -86,6 +83,27 @@ static char **complete(const char *text, int start, int end)
 	return result;
 }
 
+/* SIGHUP (the SSH link dropped) or SIGTERM: the handler only notes it;
+ * the loop then ends, and the unsaved work is kept (recovery.h). Readline
+ * returns at once on either, from its own handlers. */
+static volatile sig_atomic_t stop_signal;
+
+static void on_stop_signal(int sig)
+{
+	stop_signal = sig;
+}
+
+static void catch_stop_signals(void)
+{
+	struct sigaction sa;
+
+	memset(&sa, 0, sizeof sa);
+	sa.sa_handler = on_stop_signal;   /* no SA_RESTART: a read ends */
+	sigemptyset(&sa.sa_mask);
+	sigaction(SIGHUP, &sa, NULL);
+	sigaction(SIGTERM, &sa, NULL);
+}
+
 static int run_interactive(struct session *s)
 {
 	char hist[4096];
@@ -98,8 +116,12 @@ static int run_interactive(struct session *s)
 	completing = s;
 	if (have_hist)
 		read_history(hist);
-	while ((line = readline("rbt> ")) != NULL) {
+	while (!stop_signal && (line = readline("rbt> ")) != NULL) {
 		enum cmd_status st;
+		if (stop_signal) {
+			free(line);
+			break;
+		}
 		if (line[0] != '\0')
 			add_history(line);
 		st = cmd_run_line(s, line);
@@ -119,7 +141,7 @@ static int run_piped(struct session *s)
 	ssize_t len;
 	bool failed = false;
 
-	while ((len = getline(&line, &cap, stdin)) >= 0) {
+	while (!stop_signal && (len = getline(&line, &cap, stdin)) >= 0) {
 		enum cmd_status st;
 		while (len > 0 && (line[len - 1] == '\n' || line[len - 1] == '\r'))
 			line[--len] = '\0';
@@ -148,12 +170,23 @@ static void on_event(void *user, const struct session_event *e)
 
 int txt_run(struct session *s)
 {
+	char msg[9000];
+	int rc;
+
 	session_set_output(s, print_line, NULL);
 	session_set_events(s, on_event, s);
+	catch_stop_signals();
 	printf("Remove Before Takeoff %s, text mode. Try 'open trainer', then "
 	    "'figures' and 'fly'; 'help' lists the commands, 'quit' leaves.\n",
 	    RBT_VERSION);
-	if (isatty(STDIN_FILENO))
-		return run_interactive(s);
-	return run_piped(s);
+	recovery_offer(s);
+	rc = isatty(STDIN_FILENO) ? run_interactive(s) : run_piped(s);
+	if (!stop_signal)
+		return rc;
+	/* The terminal may be gone: a write to it must not end us early. */
+	signal(SIGPIPE, SIG_IGN);
+	recovery_keep_on_stop(s, stop_signal, msg, sizeof msg);
+	if (msg[0] != '\0')
+		fprintf(stderr, "%s\n", msg);
+	return 128 + stop_signal;
 }

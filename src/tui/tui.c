@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include "../game/command.h"
+#include "../game/recovery.h"
 #include "../model/design.h"
 #include "tui_int.h"
 
@@ -477,6 +478,18 @@ static void handle_key(struct tui *t, int kind, wint_t ch)
 	do_binding(t, b);
 }
 
+/* Stopped from outside (a kill, a hang-up, the terminal gone): unsaved
+ * work kept for the next start, and said on the terminal if it is there. */
+static void keep_unsaved(struct session *s, int sig)
+{
+	char msg[9000];
+
+	signal(SIGPIPE, SIG_IGN);
+	recovery_keep_on_stop(s, sig, msg, sizeof msg);
+	if (msg[0] != '\0')
+		fprintf(stderr, "%s\n", msg);
+}
+
 /* Draws what changed; returns the window keys are read in. */
 static WINDOW *frame_out(struct tui *t)
 {
@@ -518,10 +531,13 @@ int tui_run(struct session *s, const struct tui_options *o)
 	timeout(TUI_KEY_WAIT_MS);
 	hangar_layout(&t);
 	hangar_refresh_figures(&t);
-	tui_say(&t, session_design(s) != NULL ? "Tab moves between the parts, the "
-	    "drawing and the figures; '?' lists every key, ':' takes any "
-	    "command." : "No design open: ':' then 'open trainer', or 'mission "
-	    "start tutorial'. '?' lists every key.");
+	/* Work kept from a game stopped from outside comes first. */
+	recovery_offer(s);
+	if (t.n_out == 0)
+		tui_say(&t, session_design(s) != NULL ? "Tab moves between the "
+		    "parts, the drawing and the figures; '?' lists every key, ':' "
+		    "takes any command." : "No design open: ':' then 'open "
+		    "trainer', or 'mission start tutorial'. '?' lists every key.");
 	while (!t.quit) {
 		wint_t ch;
 		int kind;
@@ -547,5 +563,7 @@ int tui_run(struct session *s, const struct tui_options *o)
 	restore_terminal();
 	delscreen(screen);
 	screen = NULL;
+	if (t.gone)
+		keep_unsaved(s, got_signal);
 	return t.gone ? 128 + (got_signal ? got_signal : SIGHUP) : 0;
 }
