@@ -166,17 +166,22 @@ bench: $(BENCH_BIN) $(BIN)
 	@RBT_DATA_DIR="$(CURDIR)/data" bench/tui_bytes.sh ./$(BIN)
 
 install: $(BIN)
-	install -d "$(DESTDIR)$(BINDIR)" "$(DESTDIR)$(DATADIR)"
+	install -d "$(DESTDIR)$(BINDIR)" "$(DESTDIR)$(DATADIR)" \
+		"$(DESTDIR)$(MANDIR)/man6"
 	install -m 755 $(BIN) "$(DESTDIR)$(BINDIR)/rbt"
+	install -m 644 docs/rbt.6 "$(DESTDIR)$(MANDIR)/man6/rbt.6"
 	cd data && find . -type f | while read -r f; do \
 		install -D -m 644 "$$f" "$(DESTDIR)$(DATADIR)/$$f" || exit 1; done
 	cd missions && find . -type f | while read -r f; do \
 		install -D -m 644 "$$f" "$(DESTDIR)$(DATADIR)/missions/$$f" || exit 1; done
 
 # Removes the files install copied (named from the source tree, so a
-# teacher's own files in DATADIR stay), then the directories left empty.
+# teacher's own files in DATADIR stay), then the directories left empty:
+# DATADIR's, and man6 and MANDIR (only those of MANDIR; rmdir keeps any
+# that still hold something).
 uninstall:
-	rm -f "$(DESTDIR)$(BINDIR)/rbt"
+	rm -f "$(DESTDIR)$(BINDIR)/rbt" "$(DESTDIR)$(MANDIR)/man6/rbt.6"
+	rmdir "$(DESTDIR)$(MANDIR)/man6" "$(DESTDIR)$(MANDIR)" 2>/dev/null || true
 	cd data && find . -type f | while read -r f; do \
 		rm -f "$(DESTDIR)$(DATADIR)/$$f"; done
 	cd missions && find . -type f | while read -r f; do \

@@ -4,6 +4,7 @@
  * full-screen hangar on a terminal that can hold it, the text mode when
  * asked for (--text, ACCESSIBLE), on a pipe, or on a terminal that cannot.
  */
+#include <signal.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,6 +22,27 @@ enum {
 	EXIT_COMMAND_FAILED = 1,
 	EXIT_USAGE = 2,
 };
+
+/* A usage too long for its column: lines of its own, broken after a '|'
+ * or a space to fit 78 columns, never cut. */
+static void print_long_usage(const char *usage)
+{
+	const char *p = usage;
+	int indent = 2;
+
+	while (strlen(p) + (size_t)indent > 78) {
+		int room = 78 - indent, cut = 0;
+		for (int k = 0; k < room; k++)
+			if (p[k] == '|' || p[k] == ' ')
+				cut = k + 1;
+		if (cut == 0)
+			cut = room;
+		printf("%*s%.*s\n", indent, "", cut, p);
+		p += cut;
+		indent = 4;
+	}
+	printf("%*s%s\n", indent, "", p);
+}
 
 static void print_help(void)
 {
@@ -63,10 +85,14 @@ static void print_help(void)
 	for (size_t i = 0; i < n; i++) {
 		if (strcmp(t[i].name, "quit") == 0)
 			continue;
-		char left[64];
+		char left[256];
 		snprintf(left, sizeof left, "%s%s%s", t[i].name,
 		    t[i].usage[0] ? " " : "", t[i].usage);
-		printf("  %-21s  %s\n", left, t[i].summary);
+		if (strlen(left) > 21) {
+			print_long_usage(left);
+			printf("  %-21s  %s\n", "", t[i].summary);
+		} else
+			printf("  %-21s  %s\n", left, t[i].summary);
 	}
 	printf("\n"
 	    "'rbt help COMMAND' explains one command and its options.\n"
@@ -74,13 +100,18 @@ static void print_help(void)
 	    "$XDG_DATA_HOME/rbt/designs, then the starters (trainer).\n"
 	    "\n"
 	    "Environment: RBT_DATA_DIR (the data directory), XDG_DATA_HOME\n"
-	    "(your designs, default ~/.local/share/rbt), XDG_CONFIG_HOME (your\n"
-	    "settings, default ~/.config/rbt/settings.json), XDG_STATE_HOME\n"
-	    "(the text mode's history, default ~/.local/state/rbt/history),\n"
-	    "ACCESSIBLE (set: the text mode), NO_COLOR (set: no colour in the\n"
-	    "hangar), ESCDELAY (ms the hangar waits to tell Esc from a key).\n"
+	    "(your designs, progress and missions, default ~/.local/share/rbt),\n"
+	    "XDG_DATA_DIRS (rbt/missions in each: a lab's missions),\n"
+	    "XDG_CONFIG_HOME (your settings, default ~/.config/rbt),\n"
+	    "XDG_STATE_HOME (the text mode's history and the work kept when\n"
+	    "the game is stopped, default ~/.local/state/rbt), ACCESSIBLE (set\n"
+	    "and not empty: the text mode), NO_COLOR (the same: no colour in\n"
+	    "the hangar), TERM (the terminal; dumb or unknown: the text mode),\n"
+	    "LC_ALL, LC_CTYPE, LANG (the character set only: UTF-8 lines or\n"
+	    "ASCII), ESCDELAY (ms the hangar waits to tell Esc from a key).\n"
 	    "Exit status: 0 done, 1 the request failed (a bad file, a value out\n"
-	    "of range), 2 bad usage (an unknown command or option).\n"
+	    "of range), 2 bad usage (an unknown command or option), 128+N\n"
+	    "stopped by signal N (unsaved work is kept: see 'help recover').\n"
 	    "Results go to standard output, messages to standard error.\n");
 }
 
@@ -130,6 +161,9 @@ int main(int argc, char **argv)
 	struct session *s;
 	int i, status;
 
+	/* A file-size limit (a lab's quota) makes a save fail with a reason,
+	 * as a full disk does, instead of killing the game. */
+	signal(SIGXFSZ, SIG_IGN);
 	for (i = 1; i < argc && argv[i][0] == '-'; i++) {
 		if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
 			print_help();

@@ -4,8 +4,10 @@
 #   tests/run-suites.sh RBT_BINARY CMOCKA_PROGRAM...
 # The cmocka programs count their own tests; each transcript in
 # tests/transcripts (NAME.in piped into `rbt --text`, compared with NAME.out)
-# counts as one test, and so does each check of the scripts in tests/tui
-# (the full-screen face in tmux).
+# counts as one test, and so does each check of tests/cli.sh, tests/man.sh
+# (the man page), tests/install.sh (make install and uninstall),
+# tests/faults.sh (saves killed, full and read-only disks) and the scripts
+# in tests/tui (the full-screen face in tmux).
 set -u
 
 bin=$1
@@ -67,6 +69,23 @@ fresh_home
 cat "$log"
 passed=$((passed + $(grep -c '^\[       OK \] cli:' "$log")))
 failed=$((failed + $(grep -c '^\[  FAILED  \] cli:' "$log")))
+
+# The man page against the program's options, commands and keys; make
+# install and uninstall into a temporary prefix, the installed copy run as
+# a player would; saves killed, on a full disk and a read-only one (each
+# script's lines start with its name).
+for script in man install faults; do
+	fresh_home
+	sh "$here/$script.sh" "$bin" >"$log" 2>&1
+	rc=$?
+	cat "$log"
+	passed=$((passed + $(grep -c "^\[       OK \] $script:" "$log")))
+	failed=$((failed + $(grep -c "^\[  FAILED  \] $script:" "$log")))
+	if [ "$rc" -ne 0 ]; then
+		echo "[  FAILED  ] $script: tests/$script.sh exited with status $rc"
+		failed=$((failed + 1))
+	fi
+done
 
 # The full-screen face, driven in tmux.
 for script in "$here"/tui/*.sh; do

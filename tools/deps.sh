@@ -16,7 +16,9 @@ formw:libncurses-dev menuw:libncurses-dev readline:libreadline-dev"
 test_modules="cmocka:libcmocka-dev"
 # command -> Debian package
 build_tools="pkg-config:pkg-config cc:gcc make:make"
-test_tools="tmux:tmux"
+# strace kills saves at a chosen syscall (tests/faults.sh); groff, mandoc
+# and man check and render the man page (tests/man.sh, tests/install.sh).
+test_tools="tmux:tmux strace:strace groff:groff-base mandoc:mandoc man:man-db"
 fuzz_tools="clang:clang"
 
 modules=$build_modules

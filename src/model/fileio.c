@@ -274,6 +274,11 @@ bool fileio_write_atomic(const char *path, const char *data, size_t len,
 		return false;
 	}
 	fd = mkstemp(tmp);
+	if (fd < 0 && errno == ENOENT) {
+		dir_of(path, dir, sizeof dir);
+		snprintf(err, err_size, "%s: there is no folder %s", path, dir);
+		return false;
+	}
 	if (fd < 0) {
 		snprintf(err, err_size, "%s: cannot write beside it: %s", path,
 		    strerror(errno));
