@@ -130,3 +130,19 @@ if XDG_DATA_DIRS="$tmp/lab" "$bin" mission list | grep -q "lab-wing"; then
 else
 	bad "a lab-wide missions folder is read"
 fi
+# Named twice (an installation's folder is often in XDG_DATA_DIRS too), it
+# is read once.
+n=$(XDG_DATA_DIRS="$tmp/lab:$tmp/lab/." "$bin" mission list | grep -c "lab-wing")
+if [ "$n" = 1 ]; then
+	ok "a missions folder named twice is read once"
+else
+	bad "a missions folder named twice is read once" "lab-wing listed $n times"
+fi
+# A teacher's mission with a shipped mission's id is hidden, and said.
+cp missions/01-stubby-wing.json "$tmp/lab/rbt/missions/same-id.json"
+export XDG_DATA_DIRS="$tmp/lab"
+check "a mission whose id is taken is named, and which file took it" 0 \
+    "^Warning: .*same-id.json: id 'stubby-wing' is taken by .*01-stubby-wing.json" \
+    "" -- mission list
+unset XDG_DATA_DIRS
+rm "$tmp/lab/rbt/missions/same-id.json"

@@ -24,22 +24,37 @@
 #include "report.h"
 
 #define FOLDERS_MAX 12
-#define MISSIONS_MAX 64
+#define MISSIONS_MAX 256   /* shipped, a lab's and the player's own */
 
-/* The folders missions are read from, in order. */
+/* Whether dirs[n] is a folder not already among dirs[0..n-1]: an
+ * installation's own missions folder is often in XDG_DATA_DIRS too
+ * (/usr/local/share/rbt/missions), and must not be read twice. */
+static bool new_folder(char dirs[][4096], int n)
+{
+	struct stat st, other;
+
+	if (stat(dirs[n], &st) != 0 || !S_ISDIR(st.st_mode))
+		return false;
+	for (int i = 0; i < n; i++)
+		if (stat(dirs[i], &other) == 0 && other.st_dev == st.st_dev &&
+		    other.st_ino == st.st_ino)
+			return false;
+	return true;
+}
+
+/* The folders missions are read from, in order, each once. */
 static int mission_folders(struct session *s, char dirs[][4096])
 {
 	const char *xdg = getenv("XDG_DATA_DIRS");
-	struct stat st;
 	int n = 0;
 
 	snprintf(dirs[n], 4096, "%s/missions", session_data_dir(s));
-	if (stat(dirs[n], &st) == 0)
+	if (new_folder(dirs, n))
 		n++;
 	else {
 		/* The source tree keeps missions/ beside data/. */
 		snprintf(dirs[n], 4096, "%s/../missions", session_data_dir(s));
-		if (stat(dirs[n], &st) == 0)
+		if (new_folder(dirs, n))
 			n++;
 	}
 	if (xdg == NULL || xdg[0] == '\0')
@@ -49,12 +64,12 @@ static int mission_folders(struct session *s, char dirs[][4096])
 		size_t len = end ? (size_t)(end - p) : strlen(p);
 		if (len > 0 && p[0] == '/') {
 			snprintf(dirs[n], 4096, "%.*s/rbt/missions", (int)len, p);
-			if (stat(dirs[n], &st) == 0)
+			if (new_folder(dirs, n))
 				n++;
 		}
 		p += len + (end != NULL);
 	}
-	if (userdir_path("missions", dirs[n], 4096) && stat(dirs[n], &st) == 0)
+	if (userdir_path("missions", dirs[n], 4096) && new_folder(dirs, n))
 		n++;
 	return n;
 }
@@ -245,6 +260,21 @@ static void bound_text(const struct report *r, const struct requirement *q,
 		    q->isa_dt_k);
 }
 
+/* A value not met that rounds to its limit says which side it is on, so
+ * "12.5, needs at least 12.5: NOT MET" is never read. */
+static void say_near_miss(const struct report *r,
+    const struct requirement *q, double v, char *value, size_t size)
+{
+	char limit[64];
+	double near = q->compare == REQ_BETWEEN && fabs(v - q->value2) <
+	    fabs(v - q->value) ? q->value2 : q->value;
+
+	report_format(r, near, qty_of(q->figure), limit, sizeof limit);
+	if (strcmp(limit, value) == 0)
+		snprintf(value + strlen(value), size - strlen(value), ", just %s",
+		    v < near ? "under" : "over");
+}
+
 /* Each requirement's state, a line each (and a JSON list); the number met. */
 static int report_requirements(struct session *s, struct report *r,
     const struct mission *m, const struct design *d)
@@ -271,6 +301,8 @@ static int report_requirements(struct session *s, struct report *r,
 			    sizeof value);
 		else
 			snprintf(value, sizeof value, "none");
+		if (res[i].known && !res[i].met)
+			say_near_miss(r, q, res[i].value, value, sizeof value);
 		snprintf(line, sizeof line, "%s %s, needs %s: %s (%s)",
 		    mission_figure_label(q->figure), value, bound, res[i].met ?
 		    "met" : "NOT MET", mission_in_flight(q->figure) ? "flown" :
@@ -394,15 +426,31 @@ static enum cmd_status verb_list(struct session *s)
 	struct report *r = report_begin(s, "Missions ('mission start ID' begins "
 	    "one):");
 	int n = mission_files(s, paths), good = 0;
+	static char ids[MISSIONS_MAX][DESIGN_ID_SIZE];
+	int seen[MISSIONS_MAX];
 	bool ok;
 
 	load_progress(&p, &ok, err, sizeof err);
 	for (int i = 0; i < n; i++) {
 		const struct mission_progress *e;
+		int same = -1;
 		if (!mission_load(paths[i], session_data_dir(s), m, err, sizeof err)) {
 			report_warning(r, "%s", err);
 			continue;
 		}
+		/* 'mission start ID' takes the first with the id: say which one
+		 * a teacher's file is hidden by. */
+		for (int k = 0; k < good && same < 0; k++)
+			if (strcmp(ids[k], m->id) == 0)
+				same = seen[k];
+		if (same >= 0) {
+			report_warning(r, "%s: id '%s' is taken by %s, so this one is "
+			    "hidden: give it an id of its own", paths[i], m->id,
+			    paths[same]);
+			continue;
+		}
+		snprintf(ids[good], sizeof ids[good], "%s", m->id);
+		seen[good] = i;
 		e = progress_find(&p, m->id);
 		snprintf(line, sizeof line, "%s%s", m->title, e == NULL ? "" :
 		    e->passed ? " (passed)" : " (tried)");

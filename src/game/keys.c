@@ -179,7 +179,7 @@ const struct key_binding *key_bindings(size_t *n)
 const char *key_area_name(enum key_area a)
 {
 	static const char *const names[AREA_COUNT] = {
-		[AREA_ANY] = "anywhere in the hangar",
+		[AREA_ANY] = "any part of the hangar",
 		[AREA_PARTS] = "the parts list",
 		[AREA_VIEW] = "the drawing",
 		[AREA_FIGURES] = "the figures",

@@ -371,7 +371,7 @@ void report_json(struct report *r, const char *key, cJSON *item)
 
 void report_warning(struct report *r, const char *fmt, ...)
 {
-	char buf[512];
+	char buf[1024];
 	va_list ap;
 
 	va_start(ap, fmt);
