@@ -300,6 +300,10 @@ enum cmd_status cmd_drawing(struct session *s, const struct cmd_call *c)
 	}
 	session_printf(s, "Pictures are drawn with %s.", session_utf8(s) ?
 	    "UTF-8 line characters" : "plain ASCII (- | / \\ *)");
+	if (session_utf8(s) && session_ascii_only(s))
+		session_printf(s, "Here they stay in ASCII all the same: this "
+		    "terminal's locale is not UTF-8, or --ascii was asked for. The "
+		    "setting holds where UTF-8 can be shown.");
 	if (c->argc > 1)
 		save_settings(s);
 	return CMD_OK;

@@ -299,7 +299,7 @@ enum cmd_status cmd_plot(struct session *s, const struct cmd_call *c)
 		report_end(r);
 	} else {
 		for (int y = 0; y < grid_used_rows(g); y++)
-			session_printf(s, "%s", session_utf8(s) ?
+			session_printf(s, "%s", session_draw_utf8(s) ?
 			    grid_row_utf8(g, y, wide, 4 * (size_t)width + 1) :
 			    grid_row(g, y, row));
 		/* Words beside the picture, always: what it shows. */

@@ -155,7 +155,7 @@ static enum cmd_status show(struct session *s, const struct cmd_call *c,
 	/* The picture itself, its rows as they are, then the key. */
 	session_printf(s, "%s", title);
 	for (int y = 0; y < grid_used_rows(g); y++)
-		session_printf(s, "%s", session_utf8(s) ?
+		session_printf(s, "%s", session_draw_utf8(s) ?
 		    grid_row_utf8(g, y, wide, sizeof wide) : grid_row(g, y, row));
 	session_printf(s, "%s'describe %s' says it in words.", v == 3 ? "" :
 	    "Key: C centre of mass, N neutral point, T centre of thrust, "

@@ -26,7 +26,7 @@ struct session {
 	int history_head, history_count;
 
 	enum session_units units;
-	bool json, speech, read_only, bell, utf8;
+	bool json, speech, read_only, bell, utf8, ascii_only;
 	int verbosity;
 	double announce_s;
 	char settings_file[4096];
@@ -270,6 +270,21 @@ void session_set_utf8(struct session *s, bool on)
 bool session_utf8(const struct session *s)
 {
 	return s->utf8;
+}
+
+void session_set_ascii_only(struct session *s, bool on)
+{
+	s->ascii_only = on;
+}
+
+bool session_ascii_only(const struct session *s)
+{
+	return s->ascii_only;
+}
+
+bool session_draw_utf8(const struct session *s)
+{
+	return s->utf8 && !s->ascii_only;
 }
 
 void session_set_bell(struct session *s, bool on)

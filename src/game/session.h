@@ -109,9 +109,15 @@ bool session_bell(const struct session *s);
 void session_set_announce(struct session *s, double seconds);
 double session_announce(const struct session *s);
 
-/* Pictures drawn with UTF-8 line characters rather than ASCII. */
+/* The player's drawing setting: pictures with UTF-8 line characters
+ * rather than ASCII. A face that cannot show UTF-8 (a hangar in a locale
+ * that is not, or with --ascii) says so with session_set_ascii_only(); the
+ * setting is kept, and session_draw_utf8() is what pictures follow. */
 void session_set_utf8(struct session *s, bool on);
 bool session_utf8(const struct session *s);
+void session_set_ascii_only(struct session *s, bool on);
+bool session_ascii_only(const struct session *s);
+bool session_draw_utf8(const struct session *s);
 
 /* Units said as words ("metres per second") rather than symbols. */
 void session_set_speech(struct session *s, bool on);

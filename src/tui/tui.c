@@ -54,10 +54,22 @@ static bool terminal_gone(void)
 
 int tui_get_key(struct tui *t, WINDOW *w, wint_t *ch)
 {
-	int kind = wget_wch(w, ch);
+	int kind;
 
-	if (kind == ERR && ((got_signal != 0 && got_signal != SIGINT) ||
-	    terminal_gone())) {
+	/* Asked before reading too: a page's read waits for a key, and a
+	 * signal just before it would wait with it. */
+	if (got_signal == SIGINT) {
+		/* Ctrl-C: Esc to whatever is open (a page, the flight, the
+		 * designer), until the hangar's loop asks about quitting. */
+		*ch = 27;
+		return OK;
+	}
+	kind = got_signal != 0 ? ERR : wget_wch(w, ch);
+	if (kind == ERR && got_signal == SIGINT) {
+		*ch = 27;
+		return OK;
+	}
+	if (kind == ERR && (got_signal != 0 || terminal_gone())) {
 		/* A kill, a hang-up or a lost terminal: every loop leaves. */
 		t->quit = true;
 		t->gone = true;
@@ -94,6 +106,28 @@ static void catch_signals(void)
 	sigaction(SIGABRT, &sa, NULL);
 }
 
+/* Keys today's terminals send whatever TERM says: a vt100 entry has no
+ * PgUp, yet the emulator behind it sends ESC [ 5 ~, which would read as
+ * Esc and three keys. Only sequences the entry leaves free are added. */
+static void define_missing_keys(void)
+{
+	static const struct { const char *seq; int code; } keys[] = {
+		{ "\033[5~", KEY_PPAGE }, { "\033[6~", KEY_NPAGE },
+		{ "\033[1~", KEY_HOME }, { "\033[4~", KEY_END },
+		{ "\033[H", KEY_HOME }, { "\033[F", KEY_END },
+		{ "\033[2~", KEY_IC }, { "\033[3~", KEY_DC },
+		{ "\033[A", KEY_UP }, { "\033[B", KEY_DOWN },
+		{ "\033[C", KEY_RIGHT }, { "\033[D", KEY_LEFT },
+		{ "\033OA", KEY_UP }, { "\033OB", KEY_DOWN },
+		{ "\033OC", KEY_RIGHT }, { "\033OD", KEY_LEFT },
+		{ "\033[Z", KEY_BTAB },
+	};
+
+	for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+		if (key_defined(keys[i].seq) == 0)
+			define_key(keys[i].seq, keys[i].code);
+}
+
 /* The terminal, if it can place the cursor; false leaves it untouched. */
 static bool take_terminal(bool *utf8)
 {
@@ -113,6 +147,8 @@ static bool take_terminal(bool *utf8)
 	if (getenv("ESCDELAY") == NULL)
 		set_escdelay(50);
 	tui_save_modes();
+	if (!tui_terminal_known())
+		return false;
 	screen = newterm(NULL, stdout, stdin);
 	if (screen == NULL)
 		return false;
@@ -129,6 +165,7 @@ static bool take_terminal(bool *utf8)
 	noecho();
 	nonl();
 	keypad(stdscr, TRUE);
+	define_missing_keys();
 	curs_set(1);
 	return true;
 }
@@ -513,10 +550,9 @@ int tui_run(struct session *s, const struct tui_options *o)
 	t.s = s;
 	t.ascii = o->ascii || !utf8;
 	t.fps = o->fps > 0 ? o->fps : TUI_FLIGHT_FPS;
-	/* Commands' pictures follow the face's line drawing while it runs. */
-	t.utf8_setting = session_utf8(s);
-	if (t.ascii)
-		session_set_utf8(s, false);
+	/* Commands' pictures follow the face's line drawing while it runs;
+	 * the player's setting stays as it is. */
+	session_set_ascii_only(s, t.ascii);
 	if (o->mouse) {
 		mousemask(BUTTON1_CLICKED | BUTTON1_PRESSED | BUTTON4_PRESSED |
 		    BUTTON5_PRESSED, NULL);
@@ -558,8 +594,7 @@ int tui_run(struct session *s, const struct tui_options *o)
 	hangar_free(&t);
 	session_set_output(s, NULL, NULL);
 	session_set_events(s, NULL, NULL);
-	if (t.ascii)
-		session_set_utf8(s, t.utf8_setting);
+	session_set_ascii_only(s, false);
 	restore_terminal();
 	delscreen(screen);
 	screen = NULL;

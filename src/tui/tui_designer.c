@@ -408,7 +408,7 @@ static void draw_part_view(struct designer *g, WINDOW *w, int y0, int x0,
 	row = malloc(row_size);
 	render_airplane(grid, &a, v, NULL);
 	for (int y = 0; y < rows && row != NULL; y++) {
-		if (session_utf8(g->t->s) && !g->t->ascii)
+		if (session_draw_utf8(g->t->s))
 			grid_row_utf8(grid, y, row, row_size);
 		else
 			grid_row(grid, y, row);
@@ -474,6 +474,11 @@ static void draw(struct designer *g)
 	int h = t->h, w = t->w, right = w - LEFT_W - 1, list_h = h - 10;
 	char title[160], panel[40] = "";
 
+	if (t->too_small) {
+		tui_draw_too_small(t, g->win, "(the designer waits, changes kept: "
+		    "make the window larger)");
+		return;
+	}
 	werase(g->win);
 	tui_box(t, g->win);
 	if (g->surface && g->panel < g->n_panels)
@@ -641,15 +646,13 @@ void designer_screen(struct tui *t, const char *id)
 		redraw = true;
 		tui_key_name(kind == KEY_CODE_YES, ch, name, sizeof name);
 		if (strcmp(name, "Resize") == 0) {
-			delwin(g.win);
-			hangar_layout(t);
-			g.win = newwin(t->h, t->w, 0, 0);
-			keypad(g.win, TRUE);
-			wtimeout(g.win, TUI_KEY_WAIT_MS);
-			if (t->too_small)
-				break;
+			/* Laid out again; on a screen too small it waits, the
+			 * steps taken kept. */
+			g.win = tui_full_window(t, g.win, TUI_KEY_WAIT_MS);
 			continue;
 		}
+		if (t->too_small)
+			continue;
 		if (g.typing) {
 			type_key(&g, name, kind, ch);
 			continue;

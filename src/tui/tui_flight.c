@@ -140,6 +140,11 @@ static void draw_tag(struct flight_ui *f, int notch)
 	attr_t red = A_BOLD | A_REVERSE | (t->colour ? COLOR_PAIR(COL_TROUBLE) :
 	    0);
 
+	if (t->too_small) {
+		tui_draw_too_small(t, f->win, "(the tag waits: make the window larger)");
+		doupdate();
+		return;
+	}
 	werase(f->win);
 	tui_box(t, f->win);
 	mvwprintw(f->win, 0, 2, " Before the flight: the tag ");
@@ -193,8 +198,9 @@ static bool pull_tag(struct flight_ui *f)
 		}
 		tui_key_name(kind == KEY_CODE_YES, ch, name, sizeof name);
 		if (strcmp(name, "Resize") == 0) {
-			ungetch(KEY_RESIZE);
-			return false;
+			/* Laid out again, the notches pulled still pulled. */
+			f->win = tui_full_window(t, f->win, 1000 / t->fps);
+			continue;
 		}
 		if ((b = key_find(AREA_TAG, name)) == NULL)
 			continue;
@@ -286,8 +292,9 @@ static void draw_attitude(struct flight_ui *f, const struct flight_state *s,
 	double offset = s->theta_rad / (5.0 * DEG);
 	int mid_y = rows / 2, mid_x = cols / 2;
 
+	/* Rounded first, so a wing a hair low reads "0", not "-0". */
 	mvwprintw(f->win, y0, x0, "attitude: pitch %.0f, bank %.0f deg",
-	    s->theta_rad / DEG, s->phi_rad / DEG);
+	    round(s->theta_rad / DEG) + 0.0, round(s->phi_rad / DEG) + 0.0);
 	for (int y = 0; y < rows; y++)
 		for (int x = 0; x < cols; x++) {
 			/* Banked right, the world turns the other way as seen from
@@ -515,10 +522,8 @@ void flight_screen(struct tui *t)
 		if (t->too_small) {
 			/* Held while the screen is too small to fly by. */
 			r->paused = true;
-			werase(f.win);
-			mvwprintw(f.win, 0, 0, "needs %dx%d, have %dx%d: the flight is "
-			    "held", TUI_MIN_W, TUI_MIN_H, t->w, t->h);
-			wnoutrefresh(f.win);
+			tui_draw_too_small(t, f.win, "(the flight is held: make the window "
+			    "larger)");
 			doupdate();
 		} else {
 			draw_flight(&f, r);
@@ -528,11 +533,7 @@ void flight_screen(struct tui *t)
 			continue;
 		tui_key_name(kind == KEY_CODE_YES, ch, name, sizeof name);
 		if (strcmp(name, "Resize") == 0) {
-			hangar_layout(t);
-			delwin(f.win);
-			f.win = newwin(t->h, t->w, 0, 0);
-			keypad(f.win, TRUE);
-			wtimeout(f.win, 1000 / t->fps);
+			f.win = tui_full_window(t, f.win, 1000 / t->fps);
 			continue;
 		}
 		if ((b = key_find(AREA_FLIGHT, name)) == NULL)

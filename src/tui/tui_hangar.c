@@ -192,7 +192,7 @@ static void draw_drawing(struct tui *t)
 	render_airplane_camera(g, &a, t->view, view_marks_of(&a, &marks) ?
 	    &marks : NULL, &t->cam);
 	for (int y = 0; y < h && row != NULL; y++) {
-		if (session_utf8(t->s) && !t->ascii)
+		if (session_draw_utf8(t->s))
 			grid_row_utf8(g, y, row, row_size);
 		else
 			grid_row(g, y, row);
@@ -505,24 +505,36 @@ WINDOW *hangar_place_cursor(struct tui *t)
 	return w;
 }
 
-static void draw_too_small(struct tui *t)
+void tui_draw_too_small(struct tui *t, WINDOW *w, const char *waiting)
 {
 	char text[80];
 
-	werase(stdscr);
+	werase(w);
 	snprintf(text, sizeof text, "needs %dx%d, have %dx%d", TUI_MIN_W,
 	    TUI_MIN_H, t->w, t->h);
-	mvaddnstr(t->h / 2, 0, text, t->w);
-	mvaddnstr(t->h / 2 + 1, 0, "(make the window larger, or 'q' to quit)",
-	    t->w);
-	move(t->h / 2, 0);
-	wnoutrefresh(stdscr);
+	mvwaddnstr(w, t->h / 2, 0, text, t->w);
+	mvwaddnstr(w, t->h / 2 + 1, 0, waiting, t->w);
+	wmove(w, t->h / 2, 0);
+	wnoutrefresh(w);
+}
+
+WINDOW *tui_full_window(struct tui *t, WINDOW *old, int delay_ms)
+{
+	WINDOW *w;
+
+	hangar_layout(t);
+	if (old != NULL)
+		delwin(old);
+	w = newwin(t->h, t->w, 0, 0);
+	keypad(w, TRUE);
+	wtimeout(w, delay_ms);
+	return w;
 }
 
 void hangar_draw(struct tui *t)
 {
 	if (t->too_small) {
-		draw_too_small(t);
+		tui_draw_too_small(t, stdscr, "(make the window larger, or 'q' to quit)");
 		return;
 	}
 	draw_title(t);

@@ -32,7 +32,6 @@ struct tui {
 	bool ascii, colour, quit;
 	bool gone;        /* killed, hung up, or the terminal lost */
 	bool big;         /* the selected figure in big digits */
-	bool utf8_setting;   /* the player's drawing setting, put back */
 	int fps;             /* of the flight display */
 	int w, h;
 	bool too_small;
@@ -65,6 +64,12 @@ struct tui {
 void hangar_layout(struct tui *t);
 void hangar_free(struct tui *t);
 void hangar_draw(struct tui *t);
+/* On a screen below the minimum, in w: the size it needs and has, and what
+ * waits meanwhile ("(the designer waits: make the window larger)"). */
+void tui_draw_too_small(struct tui *t, WINDOW *w, const char *waiting);
+/* After a resize: the hangar laid out again and a window of the whole
+ * screen in place of old (NULL: none), reading keys every delay_ms. */
+WINDOW *tui_full_window(struct tui *t, WINDOW *old, int delay_ms);
 void hangar_refresh_figures(struct tui *t);
 /* Puts the cursor where it belongs when nothing else has it, the focused
  * item, and returns that window: keys are read there. */
@@ -135,6 +140,9 @@ void tui_key_name(int is_key, wint_t ch, char *buf, size_t size);
  * to a place (terminfo's cup); kept apart because term.h's macros ("lines",
  * "columns") would clash with ordinary names. */
 bool tui_can_place_cursor(void);
+/* Whether TERM names a terminal with a terminfo entry: asked before
+ * newterm(), which on an unknown one fails leaving ncurses' memory behind. */
+bool tui_terminal_known(void);
 /* For a crash: the terminal's modes saved before curses takes it, the
  * reset strings worked out once curses has it, and both given back with
  * only what a signal handler may call. */

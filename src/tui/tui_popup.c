@@ -134,27 +134,66 @@ int popup_inner_h(const struct tui *t)
 	return t->h - 2 - 2;
 }
 
+/* The page's window for the screen as it is now: as tall as its lines
+ * need, up to the screen less a row above and below; total gets the rows
+ * the lines take at this width. */
+static WINDOW *page_window(struct tui *t, char *const *lines, int n,
+    int *h, int *w, int *inner, int *total)
+{
+	WINDOW *win;
+
+	*h = t->h - 2;
+	*w = t->w - 2;
+	*inner = popup_inner_w(t);
+	*total = 0;
+	for (int i = 0; i < n; i++)
+		*total += rows_of(lines[i], *inner);
+	if (*total + 2 < *h)
+		*h = *total + 2 < 5 ? 5 : *total + 2;
+	win = newwin(*h, *w, (t->h - *h) / 2, 1);
+	keypad(win, TRUE);
+	return win;
+}
+
 void popup_lines(struct tui *t, const char *title, char *const *lines,
     const bool *error, int n)
 {
-	int h = t->h - 2, w = t->w - 2, inner = popup_inner_w(t), total = 0;
-	int top = 0;
+	int h, w, inner, total, top = 0;
+	bool resized = false;
 	WINDOW *win;
 
 	if (t->too_small || n == 0)
 		return;
-	for (int i = 0; i < n; i++)
-		total += rows_of(lines[i], inner);
-	if (total + 2 < h)
-		h = total + 2 < 5 ? 5 : total + 2;
-	win = newwin(h, w, (t->h - h) / 2, 1);
-	keypad(win, TRUE);
+	win = page_window(t, lines, n, &h, &w, &inner, &total);
 	for (;;) {
 		int y = 1, row = 0, skip = top;
 		wint_t ch;
 		int kind;
 		char name[32];
 
+		if (win == NULL) {
+			/* Too small to read a page on: it waits, open. */
+			tui_draw_too_small(t, stdscr, "(the page waits: make the "
+			    "window larger)");
+			doupdate();
+			kind = tui_get_key(t, stdscr, &ch);
+			if (t->quit)
+				break;
+			if (kind == ERR)
+				continue;
+			tui_key_name(kind == KEY_CODE_YES, ch, name, sizeof name);
+			if (strcmp(name, "Esc") == 0 || strcmp(name, "q") == 0)
+				break;
+			if (strcmp(name, "Resize") == 0) {
+				resized = true;
+				hangar_layout(t);
+				if (!t->too_small) {
+					hangar_draw(t);
+					win = page_window(t, lines, n, &h, &w, &inner, &total);
+				}
+			}
+			continue;
+		}
 		werase(win);
 		tui_box(t, win);
 		mvwprintw(win, 0, 2, " %.*s ", w - 8, title);
@@ -195,8 +234,19 @@ void popup_lines(struct tui *t, const char *title, char *const *lines,
 		    strcmp(name, "Enter") == 0 || t->quit)
 			break;
 		if (strcmp(name, "Resize") == 0) {
-			ungetch(KEY_RESIZE);    /* for the screen below to lay out */
-			break;
+			/* The hangar below laid out again, and the page over it at
+			 * the new size, scrolled where it was. */
+			delwin(win);
+			win = NULL;
+			resized = true;
+			hangar_layout(t);
+			if (!t->too_small) {
+				hangar_draw(t);
+				win = page_window(t, lines, n, &h, &w, &inner, &total);
+				if (top > total - (h - 2))
+					top = total - (h - 2) > 0 ? total - (h - 2) : 0;
+			}
+			continue;
 		}
 		if (strcmp(name, "Down") == 0 || strcmp(name, "j") == 0)
 			top++;
@@ -215,7 +265,11 @@ void popup_lines(struct tui *t, const char *title, char *const *lines,
 		if (top < 0)
 			top = 0;
 	}
-	delwin(win);
+	if (win != NULL)
+		delwin(win);
+	/* What is below (the flight, the designer) lays itself out too. */
+	if (resized)
+		ungetch(KEY_RESIZE);
 	t->dirty = true;
 	touchwin(stdscr);
 	wnoutrefresh(stdscr);
@@ -298,9 +352,16 @@ bool prompt_read(struct tui *t, const char *start, char *out, size_t size)
 			continue;
 		}
 		tui_key_name(kind == KEY_CODE_YES, ch, name, sizeof name);
-		if (strcmp(name, "Resize") == 0)
-			ungetch(KEY_RESIZE);    /* for the screen below to lay out */
-		if (strcmp(name, "Esc") == 0 || strcmp(name, "Resize") == 0)
+		if (strcmp(name, "Resize") == 0) {
+			/* The hangar laid out again, and the line goes on with what
+			 * was typed; a screen too small puts it away. */
+			hangar_layout(t);
+			if (t->too_small)
+				return false;
+			hangar_draw(t);
+			continue;
+		}
+		if (strcmp(name, "Esc") == 0)
 			return false;
 		if (strcmp(name, "Enter") == 0)
 			break;

@@ -1,5 +1,5 @@
 /*
- * The one question for terminfo itself: see tui_int.h. term.h comes last:
+ * The questions for terminfo itself: see tui_int.h. term.h comes last:
  * its macros would rename words in the headers before it.
  */
 #include "tui_int.h"
@@ -49,6 +49,16 @@ void tui_crash_reset(void)
 		tcsetattr(STDIN_FILENO, TCSANOW, &saved_modes);
 	ignored = write(STDOUT_FILENO, crash_reset, crash_reset_len);
 	(void)ignored;
+}
+
+bool tui_terminal_known(void)
+{
+	int err = 0;
+
+	if (setupterm(NULL, STDOUT_FILENO, &err) != OK)
+		return false;
+	del_curterm(cur_term);
+	return true;
 }
 
 bool tui_can_place_cursor(void)

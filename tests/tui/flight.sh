@@ -19,6 +19,11 @@ keys Escape
 wait_for "Esc leaves the tag on, back in the hangar" "hangar - Trainer"
 keys t Down
 wait_for "Down pulls it a notch" "pulled 1 of 5 notches"
+t resize-window -t game -x 100 -y 30
+wait_for "a resize lays the tag out again, the notch still pulled" \
+    "^│ *pulled 1 of 5 notches *│$"
+t resize-window -t game -x 80 -y 24
+wait_for "...and back at 80x24" "pulled 1 of 5 notches"
 keys Down Down Down Down
 wait_for "five notches take it off: the flight display" "Flight: Trainer"
 wait_for "on the runway, throttle closed" "throttle    0 %"
@@ -39,7 +44,7 @@ wait_for "Up raises the pitch it holds" "holds 9"
 keys Right
 wait_for "Right banks it, and the horizon says so" "bank 5 deg"
 t resize-window -t game -x 60 -y 20
-wait_for "a small screen holds the flight and says why" "needs 80x24, have 60x20: the flight is held"
+wait_for "a small screen holds the flight and says why" "the flight is held: make the window larger"
 t resize-window -t game -x 80 -y 24
 wait_for "back at 80x24 it shows the flight, still held" "PAUSED"
 keys Space
@@ -71,4 +76,30 @@ keys Escape
 keys q q
 wait_for "and it leaves" "rbt ended:"
 restored "the terminal is restored after a flight"
+t kill-server
+
+# Ctrl-C in the flight: out of it, to the debrief, and on to the quit
+# question the hangar asks (not ignored, nor kept for later).
+start
+wait_for "the hangar again" "Remove Before Takeoff - hangar"
+keys ':' 'open trainer' Enter ':' 'move cabin 0.1' Enter
+wait_for "a change not saved" "Trainer (not saved)"
+keys t Down Down Down Down Down
+wait_for "flying again" "Flight: Trainer"
+keys C-c
+wait_for "Ctrl-C leaves the flight, and the game asks about the change" \
+    "'quit' again"
+keys q
+wait_for "then q leaves" "rbt ended: 0"
+t kill-server
+
+# A vt100's terminfo has no PgUp, yet terminals send ESC [ 5 ~: it must
+# still open the throttle, not read as Esc (which would end the flight).
+TERM_FOR_TEST=vt100 start
+wait_for "a vt100 hangar" "Remove Before Takeoff - hangar"
+keys ':' 'open trainer' Enter t Down Down Down Down Down
+wait_for "flying on a vt100" "Flight: Trainer"
+keys PPage PPage
+wait_for "PgUp opens the throttle on a vt100" "throttle   20 %"
+wait_for "...and the flight goes on" "Flight: Trainer"
 exit 0

@@ -125,7 +125,15 @@ keys w
 wait_for "the designer again" "Wing designer: wing"
 i=0
 while [ $i -lt 6 ]; do keys Down; i=$((i + 1)); done
-keys Right Right Enter
+keys Right Right
+wait_for "two slider steps" "span  *\[.*\] 2.7 m"
+t resize-window -t game -x 60 -y 20
+wait_for "too small, the designer waits and says the changes are kept" \
+    "the designer waits, changes kept"
+t resize-window -t game -x 80 -y 24
+wait_for "back at 80x24 the designer is there, the steps still taken" \
+    "span  *\[.*\] 2.7 m"
+keys Enter
 wait_for "Enter keeps the changes as commands" "The designer's 1 change kept"
 wait_for "and the hangar's figures show them" "static margin 19.6 % MAC"
 keys u
@@ -166,14 +174,38 @@ keys ':'
 keys 'set wing span_m 99 --panel 1' Enter
 wait_for "a bad value is said, marked as an error" "^! "
 
+keys ':' 'set wing span_m 3 --pan'
+wait_for "a command half typed" "^rbt> set wing span_m 3 --pan"
+t resize-window -t game -x 100 -y 30
+wait_for "a resize keeps the command line and what is typed" \
+    "^rbt> set wing span_m 3 --pan"
+t resize-window -t game -x 80 -y 24
+keys Escape
+wait_gone "Esc puts it away" "^rbt> set wing"
+
 keys '?'
 wait_for "a page open when the window shrinks" "The keys (the text mode"
 t resize-window -t game -x 60 -y 20
 wait_for "a small screen says what it needs" "needs 80x24, have 60x20"
+wait_for "...and that the page waits" "the page waits: make the window larger"
+# page_width NAME COLUMNS: the open page's top line is that wide.
+page_width() {
+	i=0
+	while [ $i -lt 50 ]; do
+		n=$(t capture-pane -p -t game | sed -n '/^┌┌─ The keys.*┐┐$/p' |
+		    tr -d '\n' | LC_ALL=C.UTF-8 wc -m)
+		if [ "$n" = "$2" ]; then ok "$1"; return; fi
+		sleep 0.1
+		i=$((i + 1))
+	done
+	bad "$1 (the page's top line is ${n:-not there} wide, not $2)"
+}
 t resize-window -t game -x 100 -y 30
-wait_for "a larger screen is used" "Remove Before Takeoff - hangar"
+page_width "a larger screen is used, the page still open over it" 100
 t resize-window -t game -x 80 -y 24
-wait_for "and back at 80x24 the hangar is whole" "? keys  q quit"
+page_width "back at 80x24 the page is laid out again" 80
+keys Escape
+wait_for "and the hangar under it is whole" "? keys  q quit"
 
 keys q
 wait_for "quitting with unsaved changes asks first" "not saved"
