@@ -213,10 +213,13 @@ static bool flight_plot(struct session *s, const char *what, struct plot *p)
 		    "distance";
 		p->x_label = "distance (m)";
 		p->y_label = "height (m)";
+		p->x_span_min = 100.0;
+		p->y_span_min = 10.0;
 	} else if (strcmp(what, "altitude") == 0) {
 		y = r->height_m;
 		p->title = "Height above the field against time";
 		p->y_label = "height (m)";
+		p->y_span_min = 10.0;     /* a roll is not drawn in millimetres */
 	} else if (strcmp(what, "airspeed") == 0) {
 		y = r->airspeed_mps;
 		p->title = "True airspeed against time";

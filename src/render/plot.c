@@ -38,6 +38,10 @@ static void ranges(const struct plot *p, double *x0, double *x1, double *y0,
 			*y0 = fmin(*y0, y);
 			*y1 = fmax(*y1, y);
 		}
+	if (*x1 - *x0 < p->x_span_min)
+		*x1 = *x0 + p->x_span_min;
+	if (*y1 - *y0 < p->y_span_min)
+		*y1 = *y0 + p->y_span_min;
 	if (*x1 <= *x0)
 		*x1 = *x0 + 1.0;
 	if (*y1 <= *y0)

@@ -28,6 +28,10 @@ struct plot {
 	int n_series;
 	struct plot_series series[PLOT_SERIES_MAX];
 	double x_mark;              /* a vertical line there (NaN: none) */
+	/* The least span an axis shows, from its lowest value up (0: the
+	 * data's own): a flight's first metres are not drawn at a scale of
+	 * millimetres. */
+	double x_span_min, y_span_min;
 	const char *x_mark_name;    /* what it is: "stall" */
 };
 

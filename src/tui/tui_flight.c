@@ -348,6 +348,8 @@ static void draw_path(struct flight_ui *f, const struct flight_run *r,
 	p.x_mark = NAN;
 	p.x_label = "distance (m)";
 	p.y_label = "height (m)";
+	p.x_span_min = 100.0;     /* the runway's first metres at a sane scale */
+	p.y_span_min = 10.0;
 	p.n_series = 1;
 	p.series[0].name = "path";
 	p.series[0].mark = '*';
@@ -365,11 +367,50 @@ static void draw_path(struct flight_ui *f, const struct flight_run *r,
 	grid_free(g);
 }
 
+/* Rows a log line takes wrapped at words to width, the rows after the
+ * first indented by 2. */
+static int log_rows_of(const char *p, int width)
+{
+	int rows = 0;
+
+	do {
+		p += tui_wrap(p, rows == 0 ? width : width - 2);
+		while (*p == ' ')
+			p++;
+		rows++;
+	} while (*p != '\0');
+	return rows;
+}
+
+/* The newest lines of what happened, wrapped at words (never cut), in the
+ * rows from top; returns the row the newest starts on. */
+static int draw_log(struct flight_ui *f, int top, int rows, int width)
+{
+	int first = f->n_log, used = 0, y = top, newest = top;
+
+	while (first > 0 && used + log_rows_of(f->log[first - 1], width) <= rows)
+		used += log_rows_of(f->log[--first], width);
+	if (first == f->n_log && f->n_log > 0)
+		first = f->n_log - 1;     /* one too long: its start, at least */
+	for (int i = first; i < f->n_log; i++) {
+		const char *p = f->log[i];
+		newest = y;
+		for (int k = 0; *p != '\0' && y < top + rows; k++) {
+			int cut = tui_wrap(p, k == 0 ? width : width - 2);
+			mvwaddnstr(f->win, y++, k == 0 ? 2 : 4, p, cut);
+			p += cut;
+			while (*p == ' ')
+				p++;
+		}
+	}
+	return newest;
+}
+
 static void draw_flight(struct flight_ui *f, const struct flight_run *r)
 {
 	struct tui *t = f->t;
 	const struct mission *m = session_mission(t->s);
-	int log_rows = 3, log_top = t->h - 3 - log_rows;
+	int log_rows = 3, log_top = t->h - 3 - log_rows, newest;
 	char state[64], bar_text[512] = "", reason[256];
 	size_t n;
 	const struct key_binding *k = key_bindings(&n);
@@ -401,18 +442,22 @@ static void draw_flight(struct flight_ui *f, const struct flight_run *r)
 		if (t->colour)
 			wattroff(f->win, A_BOLD);
 	}
-	for (int i = f->n_log > log_rows ? f->n_log - log_rows : 0, y = log_top;
-	    i < f->n_log; i++, y++)
-		mvwaddnstr(f->win, y, 2, f->log[i], tui_fit(f->log[i], t->w - 4));
-	for (size_t i = 0; i < n; i++)
-		if (k[i].area == AREA_FLIGHT && k[i].bar != NULL)
-			snprintf(bar_text + strlen(bar_text), sizeof bar_text -
-			    strlen(bar_text), "%s%s %s", bar_text[0] ? "  " : " ",
-			    k[i].key, k[i].bar);
+	newest = draw_log(f, log_top, log_rows, t->w - 4);
+	/* The help row holds the keys that fit whole; '?' lists them all. */
+	for (size_t i = 0; i < n; i++) {
+		char item[96];
+		if (k[i].area != AREA_FLIGHT || k[i].bar == NULL)
+			continue;
+		snprintf(item, sizeof item, "%s%s %s", bar_text[0] ? "  " : " ",
+		    k[i].key, k[i].bar);
+		/* Keys and their notes are ASCII: bytes are columns. */
+		if (strlen(bar_text) + strlen(item) <= (size_t)(t->w - 2) &&
+		    strlen(bar_text) + strlen(item) < sizeof bar_text)
+			strcat(bar_text, item);
+	}
 	mvwaddnstr(f->win, t->h - 2, 1, bar_text, tui_fit(bar_text, t->w - 2));
 	/* The cursor on the newest line of what happened. */
-	wmove(f->win, f->n_log < log_rows ? log_top + f->n_log : log_top +
-	    log_rows - 1, 2);
+	wmove(f->win, newest, 2);
 	wnoutrefresh(f->win);
 	doupdate();
 }
