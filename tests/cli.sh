@@ -52,6 +52,12 @@ check "analyze a starter design" 0 "static margin" "" -- analyze trainer
 check "analyze as JSON" 0 '"stall_speed_m_s":' "" -- analyze trainer --json
 check "a Selig airfoil file" 0 "^NACA 2412$" "" -- airfoil 2412
 check "simulate a flight" 0 "why it ended" "" -- simulate trainer --duration 30 --trace "$tmp/t.csv"
+# A random airplane of make soak's that rolls into the ground: the reason
+# once said "sinking at 0.6 m/s", the bank in radians, as the bank was
+# levelled before it was read.
+check "a crash on a wing tip is said as one" 0 \
+    "why it ended  *crashed: it touched down banked 35 degrees" "" -- \
+    simulate tests/data/soak-bank-crash.json
 
 # A design of the player's own, by name, from $XDG_DATA_HOME/rbt/designs.
 mkdir -p "$tmp/xdg/rbt/designs"

@@ -107,10 +107,24 @@ const char *flightrun_end_reason(const struct flight_state *s, char *buf,
 			snprintf(buf, size, "crashed: it touched down at %.0f degrees "
 			    "of pitch (%s)", s->theta_rad * DEG, s->theta_rad < 0.0 ?
 			    "nose first" : "the tail hit the ground");
-		else
+		else {
+			/* The sink is judged first; a bank or a pitch beyond the
+			 * limits as well is said too. */
+			bool banked = fabs(s->phi_rad) > FLIGHT_CRASH_BANK_RAD;
+			bool pitched = s->theta_rad < FLIGHT_CRASH_PITCH_MIN_RAD ||
+			    s->theta_rad > FLIGHT_CRASH_PITCH_MAX_RAD;
+			size_t n;
 			snprintf(buf, size, "crashed: it hit the ground sinking at "
 			    "%.1f m/s (more than %.0f m/s breaks the gear)",
 			    s->end_value, FLIGHT_CRASH_SINK_MPS);
+			n = strlen(buf);
+			if (banked && n < size)
+				n += (size_t)snprintf(buf + n, size - n, ", banked %.0f "
+				    "degrees", fabs(s->phi_rad) * DEG);
+			if (pitched && n < size)
+				snprintf(buf + n, size - n, ", at %.0f degrees of pitch",
+				    s->theta_rad * DEG);
+		}
 		break;
 	case FLIGHT_OVERSTRESSED:
 		snprintf(buf, size, "overstressed: load factor %.2f, beyond %.2f to "

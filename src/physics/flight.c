@@ -353,9 +353,13 @@ static void touch_down(struct flight_sim *sim)
 	s->on_ground = true;
 	s->touched_down = s->lifted_off;
 	s->gamma_rad = 0.0;
-	s->phi_rad = 0.0;
-	s->p_radps = 0.0;
 	s->q_radps = 0.0;
+	/* Wings level on the wheels; a crash keeps the bank it hit with, for
+	 * the reason to say it. */
+	if (s->end != FLIGHT_CRASHED) {
+		s->phi_rad = 0.0;
+		s->p_radps = 0.0;
+	}
 }
 
 static void step_air(struct flight_sim *sim, const struct aero_result *r,
