@@ -384,7 +384,13 @@ static void draw_about(struct designer *g, int y)
 		    r->word[1] == 'a' ? "a NACA 4- or 5-digit code: type it" :
 		    "Left and Right choose");
 	mvwhline(g->win, y, 1, '-', LEFT_W - 1);
-	mvwaddnstr(g->win, y, 1, text, LEFT_W - 2);
+	/* Cut at a word, and said to be cut: 'show PART' has it whole. */
+	if (tui_fit(text, LEFT_W - 2) < (int)strlen(text)) {
+		int cut = tui_wrap(text, LEFT_W - 5);
+		mvwaddnstr(g->win, y, 1, text, cut);
+		waddstr(g->win, "...");
+	} else
+		mvwaddnstr(g->win, y, 1, text, LEFT_W - 2);
 }
 
 /* The part alone in grid g, as view v. */
@@ -439,6 +445,16 @@ static void draw_section(struct designer *g, WINDOW *w, int y0, int x0,
 	grid_free(grid);
 }
 
+/* A figure's label in the 12 columns a designer's half-row gives it. */
+static const char *label_in_12(const char *label)
+{
+	if (strcmp(label, "static margin") == 0)
+		return "stat. margin";
+	if (strcmp(label, "thrust/weight") == 0)
+		return "thrust/wt";
+	return label;
+}
+
 static void draw_figures(struct designer *g, int top, int bottom)
 {
 	struct summary_row rows[SUMMARY_ROWS_MAX];
@@ -457,12 +473,12 @@ static void draw_figures(struct designer *g, int top, int bottom)
 			attr_t a = A_BOLD | (g->t->colour ?
 			    COLOR_PAIR(COL_TROUBLE) : 0);
 			wattron(g->win, a);
-			mvwprintw(g->win, y, x, "!%-11.11s %.10s", rows[i].label,
-			    rows[i].cue);
+			mvwprintw(g->win, y, x, "!%-11.11s %.10s",
+			    label_in_12(rows[i].label), rows[i].cue);
 			wattroff(g->win, a);
 		} else {
-			mvwprintw(g->win, y, x, "%-12.12s %.10s", rows[i].label,
-			    rows[i].value);
+			mvwprintw(g->win, y, x, "%-12.12s %.10s",
+			    label_in_12(rows[i].label), rows[i].value);
 		}
 	}
 }
@@ -626,8 +642,8 @@ void designer_screen(struct tui *t, const char *id)
 	g.win = newwin(t->h, t->w, 0, 0);
 	keypad(g.win, TRUE);
 	wtimeout(g.win, TUI_KEY_WAIT_MS);
-	snprintf(g.said, sizeof g.said, "Left and Right move a slider; type a "
-	    "value; Enter keeps the changes, Esc drops them.");
+	snprintf(g.said, sizeof g.said, "Left/Right move a slider, digits type a "
+	    "value; Enter keeps the changes, Esc drops.");
 	while (!done && !t->quit) {
 		const struct key_binding *b;
 		wint_t ch;
