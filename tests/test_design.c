@@ -313,7 +313,9 @@ static void test_failed_save_leaves_the_old_file(void **state)
 }
 
 /* Killed at a random moment while saving, over and over: the file on disk
- * always loads, and is the old design or the new one, never a mix. */
+ * always loads, and is the old design or the new one, never a mix. The
+ * child saves the two in turn, so a kill lands while one replaces the
+ * other whenever it comes. */
 static void test_kill_during_save_leaves_old_or_new(void **state)
 {
 	struct design old = *load_trainer(), new_design = old, back;
@@ -324,16 +326,16 @@ static void test_kill_during_save_leaves_old_or_new(void **state)
 	snprintf(new_design.name, sizeof new_design.name, "New");
 	new_design.parts[0].mass_kg = 141.0;
 	srand(7);
-	for (int trial = 0; trial < 40; trial++) {
+	for (int trial = 0; trial < 200; trial++) {
 		pid_t pid;
 		assert_true(design_save(p, &old, err, sizeof err));
 		pid = fork();
 		assert_true(pid >= 0);
 		if (pid == 0) {
-			for (;;)
-				design_save(p, &new_design, err, sizeof err);
+			for (int k = 0; ; k++)
+				design_save(p, k % 2 ? &old : &new_design, err, sizeof err);
 		}
-		usleep((useconds_t)(rand() % 4000));
+		usleep((useconds_t)(rand() % 20000));   /* fsync takes ms */
 		kill(pid, SIGKILL);
 		waitpid(pid, NULL, 0);
 		if (!design_load(p, &back, err, sizeof err))
@@ -347,8 +349,9 @@ static void test_kill_during_save_leaves_old_or_new(void **state)
 			olds++;
 		}
 	}
-	print_message("40 kills: %d left the old design, %d the new\n", olds,
+	print_message("200 kills: %d left the old design, %d the new\n", olds,
 	    news);
+	assert_true(olds > 0 && news > 0);   /* the kills did land both ways */
 }
 
 /* --- Bad files ------------------------------------------------------------- */
