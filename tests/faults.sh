@@ -2,11 +2,12 @@
 # Faults a student's session meets, played through the text mode as a
 # player would: a save killed at each step of its way to the disk (strace
 # delivers SIGKILL at the syscall), a full disk and a read-only one (a
-# small tmpfs in a mount namespace of our own, so no root is needed), and
-# a folder the player may not write. Each must leave the old file or the
-# new one, whole; say why it failed; and keep the design, which a save
-# elsewhere then writes. One line per check: "[       OK ] faults: ..." or
-# "[  FAILED  ] faults: ...".
+# small tmpfs in a mount namespace of our own, so no root is needed), a
+# quota, a folder the player may not write, and a piped session hung up.
+# Each must leave the old file or the new one, whole; say why it failed;
+# and keep the design, which a save elsewhere then writes (or, hung up,
+# the next session gets back). One line per check: "[       OK ] faults:
+# ..." or "[  FAILED  ] faults: ...".
 #
 # Usage: tests/faults.sh PATH/TO/rbt
 bin=$1
@@ -143,6 +144,37 @@ EOF
 	fi
 else
 	skip "a full disk and a read-only one" "no mount namespace here"
+fi
+
+# --- A script's session hung up --------------------------------------------
+# The text mode read from a pipe (a student's script, a screen reader's
+# wrapper) and sent SIGHUP: the unsaved design is kept, as at a prompt.
+mkfifo "$tmp/pipe"
+"$bin" --text <"$tmp/pipe" >"$tmp/hup.out" 2>&1 &
+game=$!
+exec 3>"$tmp/pipe"
+printf 'open trainer\nset wing span 6 --panel 2\n' >&3
+i=0
+while [ $i -lt 100 ] && ! grep -q "Set the span" "$tmp/hup.out"; do
+	sleep 0.1
+	i=$((i + 1))
+done
+kill -HUP $game
+wait $game
+rc=$?
+exec 3>&-
+if [ "$rc" = 129 ] && grep -q "rbt: stopped (hang-up). 'Trainer' had unsaved changes: they are kept in $XDG_STATE_HOME/rbt/recovery/" "$tmp/hup.out" &&
+    [ "$(ls "$XDG_STATE_HOME/rbt/recovery" | wc -l)" = 1 ]; then
+	ok "a piped session hung up keeps the unsaved design, and says where"
+else
+	bad "a piped session hung up keeps the unsaved design, and says where" "status $rc" "$(tail -3 "$tmp/hup.out")"
+fi
+printf 'recover\nshow wing span_m\n' | "$bin" --text >"$tmp/back.out" 2>&1
+if grep -q "Unsaved changes to 'Trainer' were kept when the game stopped (hang-up," "$tmp/back.out" &&
+    grep -q "panel 2 span (span_m)  6 m" "$tmp/back.out"; then
+	ok "the next session offers it, and 'recover' gives it back as it was"
+else
+	bad "the next session offers it, and 'recover' gives it back as it was" "$(cat "$tmp/back.out")"
 fi
 
 # --- A file-size limit (a lab's quota) -----------------------------------
