@@ -75,14 +75,85 @@ static void draw_frame(struct tui *t, WINDOW *w, int n, int shown)
 }
 
 /* Runs the grid until the player adds a part or goes back. */
+/* The grid's windows for the screen as it is now, the menu posted in
+ * them with keep (NULL: the first part) highlighted; false (windows made
+ * all the same) when a name is too long for the grid. */
+struct grid_wins {
+	WINDOW *frame, *sub, *card;
+};
+
+static bool lay_out(struct tui *t, MENU *menu, int n, int widest,
+    ITEM *keep, struct grid_wins *g)
+{
+	int rows = t->h - 4, grid_w = t->w - CARD_W - 5;
+	int cols = grid_w / (widest + 3);
+
+	cols = cols < 1 ? 1 : cols;     /* as many as the longest name lets */
+	g->frame = newwin(t->h, t->w, 0, 0);
+	g->sub = derwin(g->frame, rows, grid_w, 2, 2);
+	g->card = derwin(g->frame, rows, CARD_W, 2, t->w - CARD_W - 2);
+	keypad(g->frame, TRUE);
+	wtimeout(g->frame, TUI_KEY_WAIT_MS);
+	set_menu_win(menu, g->frame);
+	set_menu_sub(menu, g->sub);
+	set_menu_format(menu, rows, cols);
+	draw_frame(t, g->frame, n, rows * cols);
+	if (post_menu(menu) != E_OK)
+		return false;
+	/* The format put the highlight back on the first part. */
+	if (keep != NULL)
+		set_current_item(menu, keep);
+	return true;
+}
+
+static void free_wins(struct grid_wins *g)
+{
+	delwin(g->card);
+	delwin(g->sub);
+	delwin(g->frame);
+}
+
+/* After a resize: the hangar below laid out, and the grid again at the
+ * new size with the same part highlighted; on a screen too small it
+ * waits. False when the grid cannot be had (the player left, or a name
+ * does not fit). */
+static bool lay_out_again(struct tui *t, MENU *menu, ITEM **items, int n,
+    int widest, int cur, struct grid_wins *g)
+{
+	unpost_menu(menu);
+	free_wins(g);
+	hangar_layout(t);
+	while (t->too_small && !t->quit) {
+		wint_t ch;
+		char name[32];
+		int kind;
+		tui_draw_too_small(t, stdscr, "(the catalog waits: make the window "
+		    "larger)");
+		doupdate();
+		kind = tui_get_key(t, stdscr, &ch);
+		if (kind == ERR)
+			continue;
+		tui_key_name(kind == KEY_CODE_YES, ch, name, sizeof name);
+		if (strcmp(name, "Resize") == 0)
+			hangar_layout(t);
+		else if (strcmp(name, "Esc") == 0 || strcmp(name, "q") == 0)
+			break;
+	}
+	if (t->too_small || t->quit) {
+		g->frame = g->sub = g->card = NULL;
+		return false;
+	}
+	hangar_draw(t);
+	return lay_out(t, menu, n, widest, items[cur], g);
+}
+
 void catalog_screen(struct tui *t)
 {
 	const struct catalog *cat = session_catalog(t->s, NULL);
-	int n = cat != NULL ? catalog_count(cat) : 0, pinned = -1;
-	int rows = t->h - 4, grid_w = t->w - CARD_W - 5, cols, widest = 1;
+	int n = cat != NULL ? catalog_count(cat) : 0, pinned = -1, widest = 1;
 	ITEM **items;
 	MENU *menu;
-	WINDOW *frame, *sub, *card;
+	struct grid_wins g;
 	bool done = false;
 
 	if (n == 0) {
@@ -99,26 +170,14 @@ void catalog_screen(struct tui *t)
 	}
 	while (n > 0 && items[n - 1] == NULL)
 		n--;
-	/* As many columns as the longest name lets fit. */
 	for (int i = 0; i < n; i++) {
 		int len = (int)strlen(item_name(items[i]));
 		widest = len > widest ? len : widest;
 	}
-	cols = grid_w / (widest + 3);
-	cols = cols < 1 ? 1 : cols;
 	menu = new_menu(items);
-	frame = newwin(t->h, t->w, 0, 0);
-	sub = derwin(frame, rows, grid_w, 2, 2);
-	card = derwin(frame, rows, CARD_W, 2, t->w - CARD_W - 2);
-	keypad(frame, TRUE);
-	wtimeout(frame, TUI_KEY_WAIT_MS);
-	set_menu_win(menu, frame);
-	set_menu_sub(menu, sub);
-	set_menu_format(menu, rows, cols);
 	set_menu_mark(menu, "> ");
 	menu_opts_off(menu, O_SHOWDESC);
-	draw_frame(t, frame, n, rows * cols);
-	if (post_menu(menu) != E_OK) {
+	if (!lay_out(t, menu, n, widest, NULL, &g)) {
 		/* A name too long for the grid: the list in words instead. */
 		done = true;
 		tui_run_command(t, "parts");
@@ -131,12 +190,12 @@ void catalog_screen(struct tui *t)
 		char name[32], line[TUI_PROMPT_MAX];
 
 		e = item_userptr(items[pinned >= 0 ? pinned : cur]);
-		draw_card(t, card, e, pinned >= 0);
-		wsyncup(card);        /* the card's changes reach the frame's rows */
+		draw_card(t, g.card, e, pinned >= 0);
+		wsyncup(g.card);      /* the card's changes reach the frame's rows */
 		pos_menu_cursor(menu);
-		wnoutrefresh(frame);
+		wnoutrefresh(g.frame);
 		doupdate();
-		kind = tui_get_key(t, frame, &ch);
+		kind = tui_get_key(t, g.frame, &ch);
 		if (kind == ERR)
 			continue;
 		if (kind == KEY_CODE_YES && ch == KEY_MOUSE) {
@@ -146,8 +205,9 @@ void catalog_screen(struct tui *t)
 		}
 		tui_key_name(kind == KEY_CODE_YES, ch, name, sizeof name);
 		if (strcmp(name, "Resize") == 0) {
-			ungetch(KEY_RESIZE);    /* for the hangar to lay out */
-			break;
+			if (!lay_out_again(t, menu, items, n, widest, cur, &g))
+				break;
+			continue;
 		}
 		if ((b = key_find(AREA_CATALOG, name)) == NULL)
 			continue;
@@ -178,7 +238,7 @@ void catalog_screen(struct tui *t)
 			break;
 		case ACT_HELP:
 			tui_show_keys(t);
-			touchwin(frame);
+			touchwin(g.frame);
 			break;
 		default:
 			done = true;
@@ -190,8 +250,7 @@ void catalog_screen(struct tui *t)
 	for (int i = 0; i < n; i++)
 		free_item(items[i]);
 	free(items);
-	delwin(card);
-	delwin(sub);
-	delwin(frame);
+	if (g.frame != NULL)
+		free_wins(&g);
 	t->dirty = true;
 }

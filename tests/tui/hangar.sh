@@ -80,6 +80,13 @@ wait_for "Enter pins the card" "pinned (Enter unpins)"
 keys Down
 wait_for "a pinned card stays on its part" "> Pressurised small-jet fuselage"
 wait_for "...still the pinned one" "│ Slim glider fuselage *│"
+t resize-window -t game -x 110 -y 30
+wait_for "a resize lays the grid out again, the highlight where it was" \
+    "^│ > Pressurised small-jet fuselage  *│ fuselages, 70.0 kg  *│ │$"
+t resize-window -t game -x 60 -y 20
+wait_for "too small, the catalog waits" "the catalog waits"
+t resize-window -t game -x 80 -y 24
+wait_for "back at 80x24, the card still pinned" "│ Slim glider fuselage *│"
 keys Enter
 wait_for "Enter again unpins it, and it follows again" \
     "│ Pressurised small-jet fuselage *│"
