@@ -148,6 +148,32 @@ static bool advance_on(struct session *s, struct flight_run *r,
 	return until == UNTIL_TIME && left <= 1e-9;
 }
 
+/* Where and on what day the flight starts: as asked, else where the
+ * mission's flown requirements are judged (its takeoff from a hot and
+ * high field), else sea level on a standard day. */
+static void field_and_day(struct session *s, const struct cmd_call *c,
+    struct flight_start *start)
+{
+	const struct mission *m = session_mission(s);
+	const struct requirement *judged = NULL;
+
+	for (int i = 0; m != NULL && i < m->n_requirements && !judged; i++)
+		if (mission_in_flight(m->requirements[i].figure))
+			judged = &m->requirements[i];
+	if (judged != NULL) {
+		start->field_elevation_m = judged->field_m;
+		start->isa_offset_k = judged->isa_dt_k;
+	}
+	start->field_elevation_m = cmd_number(c, "field",
+	    start->field_elevation_m);
+	start->isa_offset_k = cmd_number(c, "isa-dt", start->isa_offset_k);
+	if (judged != NULL && (judged->field_m != start->field_elevation_m ||
+	    judged->isa_dt_k != start->isa_offset_k))
+		session_printf(s, "The mission's flown requirements are judged "
+		    "from its own field and day: this flight does not count for "
+		    "them.");
+}
+
 enum cmd_status cmd_fly(struct session *s, const struct cmd_call *c)
 {
 	const struct design *d = session_design(s);
@@ -178,6 +204,7 @@ enum cmd_status cmd_fly(struct session *s, const struct cmd_call *c)
 	}
 	preflight(s, &a, t);
 	memset(&start, 0, sizeof start);
+	field_and_day(s, c, &start);
 	if (a.n_engines == 0) {
 		struct perf_conditions pc = perf_default_conditions();
 		struct perf_figures f;
@@ -186,7 +213,7 @@ enum cmd_status cmd_fly(struct session *s, const struct cmd_call *c)
 			return CMD_ERROR;
 		}
 		start.airborne = true;
-		start.altitude_m = GLIDER_LAUNCH_HEIGHT_M;
+		start.altitude_m = start.field_elevation_m + GLIDER_LAUNCH_HEIGHT_M;
 		start.airspeed_mps = 1.4 * f.stall_speed_mps;
 	}
 	if ((r = flightrun_start(d, &a, t, &start, err, sizeof err)) == NULL) {
@@ -196,6 +223,15 @@ enum cmd_status cmd_fly(struct session *s, const struct cmd_call *c)
 	if (!start.airborne)
 		r->sim.controls.pitch_target_rad = FLIGHT_ROTATION_ATTITUDE_RAD;
 	session_set_flight(s, r);
+	if (start.field_elevation_m != 0.0 || start.isa_offset_k != 0.0) {
+		char field[64];
+		report_format_in(s, start.field_elevation_m, Q_ALTITUDE, field,
+		    sizeof field);
+		session_printf(s, "From a field %s above sea level, on a day ISA "
+		    "%+.0f K%s.", field, start.isa_offset_k,
+		    cmd_given(c, "field") || cmd_given(c, "isa-dt") ? "" :
+		    ", where the mission is judged");
+	}
 	session_printf(s, "REMOVE BEFORE TAKEOFF: the tag is off. %s",
 	    start.airborne ? "Released at 500 m; gliding, the autopilot holds "
 	    "the attitude." : "On the runway, throttle closed, brakes off. "

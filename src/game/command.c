@@ -88,6 +88,11 @@ static const struct cmd_option until_options[] = {
 static const struct cmd_option fly_options[] = {
 	{ "check", NULL, false, 0, 0, "", "only the preflight warnings; the "
 	  "tag stays on" },
+	{ "field", "M", false, -400.0, 5000.0, "m", "airfield elevation "
+	  "(default: the mission's, else sea level)" },
+	{ "isa-dt", "K", false, ATMO_ISA_OFFSET_MIN_K, ATMO_ISA_OFFSET_MAX_K, "K",
+	  "a day this much hotter than standard (default: the mission's, "
+	  "else 0)" },
 	{ NULL, NULL, false, 0, 0, NULL, NULL },
 };
 
@@ -244,8 +249,11 @@ static const struct cmd_entry table[] = {
 	  "pull the tag and fly the open design",
 	  "Pulls the REMOVE BEFORE TAKEOFF tag: after the preflight warnings, "
 	  "the open design stands on the runway, throttle closed (a glider is "
-	  "launched at 500 m). Time moves only with wait, step and until. "
-	  "With --check, only the preflight warnings: the tag stays on.",
+	  "launched at 500 m). It takes off from the field and on the day the "
+	  "mission's flown requirements name (a hot and high field), or as "
+	  "--field and --isa-dt say, else sea level on a standard day. Time "
+	  "moves only with wait, step and until. With --check, only the "
+	  "preflight warnings: the tag stays on.",
 	  0, 0, cmd_fly, fly_options, CMD_ARG_NONE, CMD_ARG_NONE,
 	  "flying" },
 	{ "throttle", "PERCENT", "set the throttle",
