@@ -591,8 +591,8 @@ enum cmd_status cmd_debrief(struct session *s, const struct cmd_call *c)
 	    r->design.name);
 	rep = report_begin(s, title);
 	report_string(rep, "design", "design", r->design.name);
-	report_string(rep, "end_reason", "how it ended", st->end == FLIGHT_RUNNING
-	    ? "still flying" : flightrun_end_reason(st, why, sizeof why));
+	report_string(rep, "end_reason", "how it ended",
+	    flightrun_ending(r, why, sizeof why));
 	report_value(rep, "time_s", "time flown", st->t_s, Q_TIME);
 	if (!r->glider)
 		report_value(rep, "liftoff_distance_m", "lift-off after",

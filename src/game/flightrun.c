@@ -205,19 +205,26 @@ static void events_of_step(struct flight_run *r, flightrun_event_fn event,
 	}
 	if (!r->fuel_out_seen && o->fuel_kg > 0.0 && s->fuel_kg <= 0.0) {
 		r->fuel_out_seen = true;
+		r->fuel_out_t_s = s->t_s;
+		r->fuel_out_x_m = s->x_m;
+		r->ran_dry = "fuel";
 		say(event, user, EVENT_ENGINE_OUT, s->t_s,
-		    "the fuel is out: the engines stop");
+		    "the fuel is out %.0f km from the start: the engines stop; "
+		    "glide it down", s->x_m / 1000.0);
 	}
 	if (!r->fuel_out_seen && o->battery_j > 0.0 && s->battery_j <= 0.0 &&
 	    r->sim.battery_capacity_j > 0.0) {
 		r->fuel_out_seen = true;
+		r->fuel_out_t_s = s->t_s;
+		r->fuel_out_x_m = s->x_m;
+		r->ran_dry = "battery";
 		say(event, user, EVENT_ENGINE_OUT, s->t_s,
-		    "the battery is empty: the motors stop");
+		    "the battery is empty %.0f km from the start: the motors stop; "
+		    "glide it down", s->x_m / 1000.0);
 	}
 	if (s->end != FLIGHT_RUNNING && o->end == FLIGHT_RUNNING)
 		say(event, user, EVENT_FLIGHT_OVER, s->t_s,
-		    "the flight is over: %s",
-		    flightrun_end_reason(s, why, sizeof why));
+		    "the flight is over: %s", flightrun_ending(r, why, sizeof why));
 }
 
 static bool passed(double before, double after, double mark)
@@ -284,6 +291,22 @@ static double time_reaching(const struct flight_run *r, double height_m)
 			return r->t_s[i];
 	return r->sim.s.altitude_m - r->sim.field_elevation_m >= height_m ?
 	    r->sim.s.t_s : NAN;
+}
+
+const char *flightrun_ending(const struct flight_run *r, char *buf,
+    size_t size)
+{
+	size_t n;
+
+	if (r->sim.s.end == FLIGHT_RUNNING)
+		return snprintf(buf, size, "still flying"), buf;
+	flightrun_end_reason(&r->sim.s, buf, size);
+	n = strlen(buf);
+	if (r->fuel_out_seen && n < size)
+		snprintf(buf + n, size - n, "; the %s ran out %.0f min into the "
+		    "flight, %.0f km from the start", r->ran_dry,
+		    r->fuel_out_t_s / 60.0, r->fuel_out_x_m / 1000.0);
+	return buf;
 }
 
 int flightrun_mission_verdict(const struct flight_run *r,

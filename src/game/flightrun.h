@@ -28,6 +28,8 @@ struct flight_run {
 	/* What has happened, for the debrief. */
 	double max_altitude_m, max_airspeed_mps, max_load, min_load;
 	double liftoff_x_m, liftoff_t_s;
+	double fuel_out_t_s, fuel_out_x_m;   /* when and where it ran dry */
+	const char *ran_dry;         /* "fuel" or "battery", once it has */
 	bool liftoff_seen, touchdown_seen, fuel_out_seen;
 	struct flight_state last;    /* the state before the last step */
 	/* The flight's history for the debrief's plots: a sample every
@@ -86,6 +88,11 @@ int flightrun_mission_verdict(const struct flight_run *r,
 /* Why a flight ended, in a sentence ("crashed: it hit the ground sinking at
  * 4.2 m/s ..."); for a running flight, "still flying". */
 const char *flightrun_end_reason(const struct flight_state *s, char *buf,
+    size_t size);
+
+/* The same for a flight flown, with what led to it: "landed and rolled to
+ * a stop, the fuel out since 3 h 12 min, 512 km from the start". */
+const char *flightrun_ending(const struct flight_run *r, char *buf,
     size_t size);
 
 #endif

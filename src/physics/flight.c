@@ -307,7 +307,9 @@ static void step_ground(struct flight_sim *sim, const struct aero_result *r, con
 	double drag = qdyn * sim->aero.s_ref_m2 * r->cd.total;
 	double w = sim->mass.mass_kg * G, mu, rotate_to;
 	bool braking = s->touched_down && sim->controls.throttle <= 0.0;
-	bool taking_off = sim->controls.throttle > 0.5;
+	/* Throttle open on engines that give nothing (the fuel out) is not a
+	 * takeoff: the airplane rolls to a stop. */
+	bool taking_off = sim->controls.throttle > 0.5 && e->thrust_n > 0.0;
 
 	mu = braking ? FLIGHT_BRAKING_FRICTION : FLIGHT_ROLLING_FRICTION;
 	s->airspeed_mps = fmax(0.0, s->airspeed_mps + FLIGHT_DT_S *

@@ -434,7 +434,7 @@ static void draw_flight(struct flight_ui *f, const struct flight_run *r)
 	if (m != NULL)
 		draw_checklist(f, r, log_top - 1, t->w - 4);
 	if (r->sim.s.end != FLIGHT_RUNNING) {
-		flightrun_end_reason(&r->sim.s, reason, sizeof reason);
+		flightrun_ending(r, reason, sizeof reason);
 		if (t->colour)
 			wattron(f->win, A_BOLD);
 		mvwprintw(f->win, log_top - 1, 2, "Ended: %.*s (Esc: the debrief)",
