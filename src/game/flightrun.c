@@ -180,20 +180,37 @@ static void events_of_step(struct flight_run *r, flightrun_event_fn event,
 		    "lift-off at %.1f m/s, %.0f m down the "
 		    "runway", s->airspeed_mps, s->x_m);
 	}
-	if (s->stall_warning && !o->stall_warning)
+	/* Said when it comes; its end only once it has stayed away a while,
+	 * so a wing rocking at the edge of the stall is not a line a second
+	 * in a screen reader's ear. */
+	if (s->stall_warning && !r->warning_said) {
+		r->warning_said = true;
 		say(event, user, EVENT_STALL_WARNING, s->t_s,
 		    "stall warning: angle of attack %.1f "
 		    "degrees", s->alpha_rad * DEG);
-	if (!s->stall_warning && o->stall_warning && !s->stalled)
+	}
+	if (s->stall_warning || s->stalled)
+		r->warning_clear_t_s = s->t_s;
+	else if (r->warning_said &&
+	    s->t_s - r->warning_clear_t_s >= FLIGHTRUN_ALL_CLEAR_S) {
+		r->warning_said = false;
 		say(event, user, EVENT_STALL_WARNING_OFF, s->t_s,
 		    "stall warning off");
-	if (s->stalled && !o->stalled)
+	}
+	if (s->stalled && !r->stall_said) {
+		r->stall_said = true;
 		say(event, user, EVENT_STALLED, s->t_s,
 		    "stalled: the wing has stopped lifting "
 		    "more, angle of attack %.1f degrees", s->alpha_rad * DEG);
-	if (!s->stalled && o->stalled)
+	}
+	if (s->stalled)
+		r->stall_clear_t_s = s->t_s;
+	else if (r->stall_said &&
+	    s->t_s - r->stall_clear_t_s >= FLIGHTRUN_ALL_CLEAR_S) {
+		r->stall_said = false;
 		say(event, user, EVENT_UNSTALLED, s->t_s,
 		    "flying again: the wing is unstalled");
+	}
 	/* A touch of the runway just after lift-off is not a landing: only
 	 * once it has been clear of the ground. */
 	if (s->on_ground && !o->on_ground && o->lifted_off &&

@@ -18,6 +18,8 @@
 
 #define FLIGHTRUN_SAMPLES_MAX 2048
 #define FLIGHTRUN_SAMPLE_S 0.5
+/* How long a stall or its warning must stay away before its end is said. */
+#define FLIGHTRUN_ALL_CLEAR_S 2.0
 
 struct flight_run {
 	struct flight_sim sim;
@@ -31,6 +33,9 @@ struct flight_run {
 	double fuel_out_t_s, fuel_out_x_m;   /* when and where it ran dry */
 	const char *ran_dry;         /* "fuel" or "battery", once it has */
 	bool liftoff_seen, touchdown_seen, fuel_out_seen;
+	/* The stall and its warning as said, and when each was last on. */
+	bool stall_said, warning_said;
+	double stall_clear_t_s, warning_clear_t_s;
 	struct flight_state last;    /* the state before the last step */
 	/* The flight's history for the debrief's plots: a sample every
 	 * FLIGHTRUN_SAMPLE_S, the oldest dropped two by two to make room. */
