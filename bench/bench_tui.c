@@ -1,11 +1,13 @@
 /*
  * The flight display's cost on the wire: rbt run under a pseudo-terminal
  * at 80x24, the trainer flown at full throttle at the default frame rate
- * for a fixed stretch of time, and what it wrote counted: bytes a second,
- * writes a second (each read of the terminal's other end that returns
- * output is taken as one write: the reader keeps up, so they are the
- * same), and the estimate on an SSH link (bytes + 90 bytes of framing a
- * write). Then the same flight with the whole screen repainted every frame
+ * for a fixed stretch of time, and what it wrote counted: bytes a second;
+ * the game's own write calls (from /proc/PID/io's syscw; ncurses left in
+ * its first state would write at every jump of the cursor); and the reads
+ * that take them from the terminal's other end, as an SSH server reads it
+ * (writes made within a fraction of a millisecond arrive together). The estimate
+ * on an SSH link is bytes + 90 bytes of framing a read; the worst case, a
+ * packet for every write call, is said too. Then the same flight with the whole screen repainted every frame
  * (RBT_BENCH_REPAINT=1), for comparison, and the CPU the game used.
  *
  * Usage: bench_tui PATH/TO/rbt (from the source tree's top). RBT_BENCH_S
@@ -14,6 +16,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <pty.h>
+#include <stdbool.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,8 +31,26 @@
 #define SSH_FRAMING_BYTES 90.0
 
 struct counts {
-	double bytes, writes, cpu_s;
+	double bytes, reads, cpu_s;
+	double calls;       /* the game's write calls; -1: not known here */
 };
+
+/* The write calls process pid has made (Linux's /proc/PID/io), or -1. */
+static double write_calls(pid_t pid)
+{
+	char path[64], line[128];
+	double n = -1.0;
+	FILE *f;
+
+	snprintf(path, sizeof path, "/proc/%ld/io", (long)pid);
+	if ((f = fopen(path, "r")) == NULL)
+		return -1.0;
+	while (fgets(line, sizeof line, f) != NULL)
+		if (strncmp(line, "syscw: ", 7) == 0)
+			n = atof(line + 7);
+	fclose(f);
+	return n;
+}
 
 /* Reads what the game writes for seconds; counted when count. */
 static void drain(int fd, double seconds, struct counts *c, int count)
@@ -47,7 +68,7 @@ static void drain(int fd, double seconds, struct counts *c, int count)
 			return;
 		if (count) {
 			c->bytes += (double)n;
-			c->writes += 1.0;
+			c->reads += 1.0;
 		}
 	}
 }
@@ -99,7 +120,12 @@ static int run(const char *bin, int repaint, double seconds,
 	for (int i = 0; i < 10; i++)
 		keys(fd, "\033[5~");           /* PgUp: the throttle up */
 	drain(fd, 1.0, c, 0);
-	drain(fd, seconds, c, 1);
+	{
+		double before = write_calls(pid), after;
+		drain(fd, seconds, c, 1);
+		after = write_calls(pid);
+		c->calls = before >= 0.0 && after >= before ? after - before : -1.0;
+	}
 	kill(pid, SIGTERM);
 	drain(fd, 0.5, c, 0);
 	close(fd);
@@ -137,13 +163,18 @@ int main(int argc, char **argv)
 		return 1;
 	full.cpu_s -= cpu_before;     /* the children's times add up */
 	printf("flight display at 80x24, 10 frames a second, %.0f s flown: "
-	    "%.0f bytes a second in %.1f writes a second, on an SSH link about "
-	    "%.0f bytes a second\n", seconds, diff.bytes / seconds,
-	    diff.writes / seconds, (diff.bytes + SSH_FRAMING_BYTES *
-	    diff.writes) / seconds);
+	    "%.0f bytes a second, read in %.1f reads a second; on an SSH link "
+	    "about %.0f bytes a second\n", seconds, diff.bytes / seconds,
+	    diff.reads / seconds, (diff.bytes + SSH_FRAMING_BYTES * diff.reads) /
+	    seconds);
+	if (diff.calls >= 0.0)
+		printf("the game's write calls: %.1f a second; a packet for each, "
+		    "the worst case, would be %.0f bytes a second\n",
+		    diff.calls / seconds, (diff.bytes + SSH_FRAMING_BYTES *
+		    diff.calls) / seconds);
 	printf("the same flight repainting the whole screen every frame: %.0f "
-	    "bytes a second in %.1f writes (%.0f times as much)\n",
-	    full.bytes / seconds, full.writes / seconds,
+	    "bytes a second in %.1f reads (%.0f times as much)\n",
+	    full.bytes / seconds, full.reads / seconds,
 	    full.bytes / (diff.bytes > 0.0 ? diff.bytes : 1.0));
 	printf("CPU of the game flying at x1: %.1f %% of one core (the whole "
 	    "run, start-up included)\n", 100.0 * cpu_before / (seconds + 5.0));

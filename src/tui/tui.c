@@ -167,6 +167,12 @@ static bool take_terminal(bool *utf8)
 	keypad(stdscr, TRUE);
 	define_missing_keys();
 	curs_set(1);
+	/* ncurses writes at every jump of the cursor until it has once been
+	 * left and taken back (its "initial" state flushes each move for
+	 * terminfo-level callers): left and taken back here, a frame goes
+	 * out in one write, one SSH packet instead of five. */
+	endwin();
+	doupdate();
 	return true;
 }
 
