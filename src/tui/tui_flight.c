@@ -566,6 +566,9 @@ void flight_screen(struct tui *t)
 			clearok(f.win, TRUE);
 		if (t->too_small) {
 			/* Held while the screen is too small to fly by. */
+			if (!r->paused)
+				log_line(&f, "Held while the screen was too small: Space "
+				    "flies on.");
 			r->paused = true;
 			tui_draw_too_small(t, f.win, "(the flight is held: make the window "
 			    "larger)");

@@ -47,6 +47,7 @@ t resize-window -t game -x 60 -y 20
 wait_for "a small screen holds the flight and says why" "the flight is held: make the window larger"
 t resize-window -t game -x 80 -y 24
 wait_for "back at 80x24 it shows the flight, still held" "PAUSED"
+wait_for "...and says why, and how to go on" "Held while the screen was too small: Space flies on"
 keys Space
 keys x
 wait_for "x aborts it, the reason in words" "Ended: aborted in the air"
