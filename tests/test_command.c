@@ -346,6 +346,23 @@ static void test_editing(void **state)
 	assert_true(session_design(s)->parts[0].asymmetric);
 	assert_int_equal(run(s, "undo"), CMD_OK);
 	assert_false(session_design(s)->parts[0].asymmetric);
+	/* A batch (a designer's Enter) is one undo step, however many. */
+	{
+		double x = session_design(s)->parts[0].x_m;
+		int depth = session_undo_depth(s, false);
+		session_begin_batch(s);
+		assert_int_equal(run(s, "move wing 0.1"), CMD_OK);
+		assert_int_equal(run(s, "set wing sweep 5"), CMD_OK);
+		session_end_batch(s);
+		assert_int_equal(session_undo_depth(s, false), depth < 32 ?
+		    depth + 1 : 32);
+		assert_int_equal(run(s, "undo"), CMD_OK);
+		assert_near(session_design(s)->parts[0].x_m, x, 1e-12);
+		assert_int_equal(run(s, "move wing 0.1"), CMD_OK);   /* after it, */
+		assert_int_equal(run(s, "move wing 0.1"), CMD_OK);   /* one each */
+		assert_int_equal(run(s, "undo"), CMD_OK);
+		assert_near(session_design(s)->parts[0].x_m, x + 0.1, 1e-9);
+	}
 	assert_int_equal(run(s, "set wing sweep 10 --side up"), CMD_ERROR);
 	expect_output("--side must be left, right or both");
 	assert_int_equal(run(s, "remove tail"), CMD_ERROR);

@@ -43,6 +43,7 @@ struct session {
 	bool dirty;
 	bool quit_warned;             /* told of unsaved changes at a quit */
 	char recovered_from[4200];    /* the recovery file it came from; "" */
+	bool batch, batch_stepped;    /* changes made one step; its first made */
 	struct design *undo[UNDO_MAX], *redo[UNDO_MAX];
 	int n_undo, n_redo;
 	struct flight_run *flight;    /* the flight being flown, or NULL */
@@ -455,12 +456,29 @@ void session_change_design(struct session *s, const struct design *d)
 		s->dirty = true;
 		return;
 	}
-	push_step(s->undo, &s->n_undo, s->design);
+	/* In a batch only the first change keeps the design before it. */
+	if (s->batch && s->batch_stepped)
+		free(s->design);
+	else
+		push_step(s->undo, &s->n_undo, s->design);
+	s->batch_stepped = s->batch;
 	clear_steps(s->redo, &s->n_redo);
 	s->design = copy_design(d);
 	s->dirty = true;
 	s->quit_warned = false;
 	session_emit(s, EVENT_DESIGN_CHANGED, 0.0, "the design changed");
+}
+
+void session_begin_batch(struct session *s)
+{
+	s->batch = true;
+	s->batch_stepped = false;
+}
+
+void session_end_batch(struct session *s)
+{
+	s->batch = false;
+	s->batch_stepped = false;
 }
 
 bool session_may_quit(struct session *s)

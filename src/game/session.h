@@ -174,6 +174,10 @@ const char *session_recovered_from(const struct session *s);
  * The caller has checked d (design_check()). */
 void session_change_design(struct session *s, const struct design *d);
 
+/* The changes between these make one undo step (a designer's Enter). */
+void session_begin_batch(struct session *s);
+void session_end_batch(struct session *s);
+
 /* Takes back the last change, or puts it again; false when there is none.
  * Up to 32 steps are kept. */
 bool session_undo(struct session *s);

@@ -600,7 +600,10 @@ static void apply(struct designer *g)
 	for (i = 0; i < g->n_done; i++)
 		snprintf(lines[n++], sizeof lines[0], "%s", g->done[i].line);
 	snprintf(text, sizeof text, "The designer's %d change%s kept: 'u' "
-	    "takes them back one by one.", g->n_done, g->n_done == 1 ? "" : "s");
+	    "takes %s back.", g->n_done, g->n_done == 1 ? "" : "s",
+	    g->n_done == 1 ? "it" : "them all");
+	/* One undo step for all of it, as it was one edit. */
+	session_begin_batch(t->s);
 	tui_run_quietly(t, lines, n, text);
 	/* A mass set and then scaled by a later area change on the copy ends
 	 * where the copy's did. */
@@ -612,6 +615,7 @@ static void apply(struct designer *g)
 		    mass);
 		tui_run_quietly(t, lines, 1, text);
 	}
+	session_end_batch(t->s);
 }
 
 void designer_screen(struct tui *t, const char *id)

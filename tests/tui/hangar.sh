@@ -160,8 +160,11 @@ wait_for "the changes kept" "The designer's 2 changes kept"
 keys ':' 'show wing span_m' Enter
 wait_for "panel 1 ends at its last value" "panel 1 span (span_m)  2.8 m"
 wait_for "panel 2 at the all-panels value" "panel 2 span (span_m)  2.7 m"
-keys Escape u u
-wait_for "two undos take both back" "static margin 20.2 % MAC"
+keys Escape u
+wait_for "one undo takes the designer's two changes back" "static margin 20.2 % MAC"
+keys ':' 'show wing span_m' Enter
+wait_for "...both of them" "panel 1 span (span_m)  2.5 m"
+keys Escape
 keys Up w
 wait_for "a fuselage has its designer too" "Fuselage designer: fuselage"
 wait_for "drawn from the side" "from the side"
