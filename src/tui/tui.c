@@ -4,10 +4,12 @@
  *
  * The terminal: newterm() rather than initscr(), so a terminal that cannot
  * hold a full-screen face sends the player to the text mode instead of
- * ending the program; endwin() on quit, at exit, on SIGINT, SIGTERM and
- * SIGHUP (the loop sees the signal and leaves), and, best effort, on a
- * crash. Drawing: each pane into its own window, wnoutrefresh() each and
- * one doupdate(), so only what changed reaches the terminal.
+ * ending the program; endwin() on quit, at exit, on SIGTERM and SIGHUP
+ * (every loop sees the signal and leaves; unsaved work is then kept, see
+ * game/recovery.h), and, best effort, on a crash. Ctrl-C is Esc to every
+ * loop until the hangar's asks about quitting. Drawing: each pane into its
+ * own window, wnoutrefresh() each and one doupdate(), so only what changed
+ * reaches the terminal, in one write a frame.
  */
 #include "tui.h"
 
