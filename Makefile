@@ -64,7 +64,7 @@ FUZZ_FLAGS := -g -O1 -fsanitize=fuzzer,address,undefined \
 SAN_FLAGS := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer \
 	-fno-sanitize-recover=all
 
-.PHONY: all run test check bench fuzz install uninstall clean deps help
+.PHONY: all run test check bench fuzz soak install uninstall clean deps help
 .DEFAULT_GOAL := all
 
 all: $(BIN)
@@ -75,6 +75,7 @@ help:
 	@echo "make check      warnings as errors, then the suites under ASan+UBSan"
 	@echo "make bench      build and run the benchmarks"
 	@echo "make fuzz       run each fuzzer for FUZZ_TIME seconds (now $(FUZZ_TIME))"
+	@echo "make soak       long runs: random airplanes flown, fuzzers, valgrind (SOAK_QUICK=1: a minute)"
 	@echo "make install    install under PREFIX (now $(PREFIX)), honouring DESTDIR"
 	@echo "make uninstall  remove what install put there"
 	@echo "make deps       install the build and test dependencies"
@@ -144,6 +145,21 @@ $(BUILD)/fuzz/%: tests/fuzz/%.c $(CORE_SRC) | $(DEPS_FUZZ)
 
 fuzz: $(FUZZ_BIN)
 	@tools/fuzz.sh $(FUZZ_TIME) $(BUILD)/fuzz $(FUZZ_BIN)
+
+# The soak: random airplanes analysed and flown whole (tests/soak), the
+# fuzzers for a long time and valgrind over the headless commands and the
+# text mode (tools/soak.sh; SOAK_QUICK=1 for a short round).
+SOAK_SRC := $(wildcard tests/soak/soak_*.c)
+SOAK_BIN := $(SOAK_SRC:tests/soak/%.c=$(BUILD)/soak/%)
+
+$(BUILD)/soak/%: tests/soak/%.c $(CORE_LIB)
+	@mkdir -p $(@D)
+	$(CC) $(BASE_CFLAGS) $(CFLAGS) $(call pkg_cflags,$(CORE_PKGS)) \
+		$(LDFLAGS) -o $@ $< $(CORE_LIB) $(call pkg_libs,$(CORE_PKGS)) -lm
+
+soak: $(SOAK_BIN) $(BIN)
+	@MAKE="$(MAKE)" BUILD="$(BUILD)" RBT_DATA_DIR="$(CURDIR)/data" \
+		tools/soak.sh $(BIN) $(SOAK_BIN)
 
 run: $(BIN)
 	./$(BIN)
