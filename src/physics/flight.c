@@ -409,10 +409,13 @@ static void step_air(struct flight_sim *sim, const struct aero_result *r,
 	s->x_m += FLIGHT_DT_S * s->airspeed_mps * cos(s->gamma_rad) * cos(s->psi_rad);
 	s->y_m += FLIGHT_DT_S * s->airspeed_mps * cos(s->gamma_rad) * sin(s->psi_rad);
 	s->load_factor = lift / w;
-	if (s->load_factor > FLIGHT_LOAD_MAX || s->load_factor < FLIGHT_LOAD_MIN)
-		end_flight(sim, FLIGHT_OVERSTRESSED, s->load_factor);
-	else if (s->altitude_m <= sim->field_elevation_m && s->gamma_rad < 0.0)
+	/* The ground first: a step that overstresses the airplane as it
+	 * reaches the ground must not leave it flying below the field. */
+	if (s->altitude_m <= sim->field_elevation_m && s->gamma_rad < 0.0)
 		touch_down(sim);
+	if (s->end == FLIGHT_RUNNING && (s->load_factor > FLIGHT_LOAD_MAX ||
+	    s->load_factor < FLIGHT_LOAD_MIN))
+		end_flight(sim, FLIGHT_OVERSTRESSED, s->load_factor);
 }
 
 static bool state_finite(const struct flight_state *s)
