@@ -211,15 +211,19 @@ static void events_of_step(struct flight_run *r, flightrun_event_fn event,
 		say(event, user, EVENT_UNSTALLED, s->t_s,
 		    "flying again: the wing is unstalled");
 	}
-	/* A touch of the runway just after lift-off is not a landing: only
-	 * once it has been clear of the ground. */
+	/* A touch of the runway just after lift-off is not a landing, nor is
+	 * each bounce of a wheel skimming it: only a contact after it has been
+	 * clear of the ground since the last one. */
 	if (s->on_ground && !o->on_ground && o->lifted_off &&
-	    r->max_altitude_m - r->sim.field_elevation_m > TOUCHDOWN_HEIGHT_M) {
+	    r->clear_since_contact_m > TOUCHDOWN_HEIGHT_M) {
 		r->touchdown_seen = true;
 		say(event, user, EVENT_TOUCHDOWN, s->t_s,
 		    "touchdown at %.1f m/s, sinking %.1f m/s",
 		    s->airspeed_mps, -o->airspeed_mps * sin(o->gamma_rad));
 	}
+	r->clear_since_contact_m = s->on_ground ? 0.0 :
+	    fmax(r->clear_since_contact_m, s->altitude_m -
+	    r->sim.field_elevation_m);
 	if (!r->fuel_out_seen && o->fuel_kg > 0.0 && s->fuel_kg <= 0.0) {
 		r->fuel_out_seen = true;
 		r->fuel_out_t_s = s->t_s;

@@ -33,6 +33,8 @@ struct flight_run {
 	double fuel_out_t_s, fuel_out_x_m;   /* when and where it ran dry */
 	const char *ran_dry;         /* "fuel" or "battery", once it has */
 	bool liftoff_seen, touchdown_seen, fuel_out_seen;
+	double clear_since_contact_m;  /* highest above the field since the
+	                                * wheels last touched */
 	/* The stall and its warning as said, and when each was last on. */
 	bool stall_said, warning_said;
 	double stall_clear_t_s, warning_clear_t_s;
