@@ -5,7 +5,19 @@ case "$bin" in /*) ;; *) bin=$(pwd)/$bin ;; esac
 sock=rbt-test-$$
 tmp=$(mktemp -d) || exit 1
 t() { tmux -L "$sock" "$@"; }
-cleanup() { t kill-server 2>/dev/null; rm -rf "$tmp"; }
+# stop_server: the games still running in it killed first, then the
+# server. Left to the hang-up, a game built with AddressSanitizer can hang
+# in LeakSanitizer's exit check with its terminal gone, and spin on after
+# the tests (make check left such processes behind).
+stop_server() {
+	for pane in $(t list-panes -a -F '#{pane_pid}' 2>/dev/null); do
+		for game in $(children_of "$pane"); do
+			kill -9 "$game" 2>/dev/null
+		done
+	done
+	t kill-server 2>/dev/null
+}
+cleanup() { stop_server; rm -rf "$tmp"; }
 trap cleanup EXIT
 
 ok() { echo "[       OK ] tui: $1"; }

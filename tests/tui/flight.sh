@@ -77,7 +77,7 @@ keys Escape
 keys q q
 wait_for "and it leaves" "rbt ended:"
 restored "the terminal is restored after a flight"
-t kill-server
+stop_server
 
 # Ctrl-C in the flight: out of it, to the debrief, and on to the quit
 # question the hangar asks (not ignored, nor kept for later).
@@ -92,7 +92,7 @@ wait_for "Ctrl-C leaves the flight, and the game asks about the change" \
     "'quit' again"
 keys q
 wait_for "then q leaves" "rbt ended: 0"
-t kill-server
+stop_server
 
 # A vt100's terminfo has no PgUp, yet terminals send ESC [ 5 ~: it must
 # still open the throttle, not read as Esc (which would end the flight).

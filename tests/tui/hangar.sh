@@ -222,7 +222,7 @@ wait_for "quitting with unsaved changes asks first" "not saved"
 keys q
 wait_for "q again leaves" "rbt ended: 0"
 restored "the terminal is restored after quit"
-t kill-server
+stop_server
 
 # --- Ways out that are not quit ----------------------------------------------
 for sig in TERM HUP SEGV; do
@@ -233,7 +233,7 @@ for sig in TERM HUP SEGV; do
 	kill -"$sig" $(children_of "$pid")
 	wait_for "SIG$sig ends the game" "rbt ended:"
 	restored "the terminal is restored after SIG$sig"
-	t kill-server
+	stop_server
 done
 
 # The window closed under it, with a page open: no signal comes, the
@@ -244,7 +244,7 @@ pid=$(t display-message -p -t game '#{pane_pid}')
 child=$(children_of "$pid")
 keys '?'
 wait_for "a page is open" "The keys (the text mode"
-t kill-server
+t kill-server     # the window closed under it, the game left running
 i=0
 while [ $i -lt 50 ] && kill -0 $child 2>/dev/null; do sleep 0.1; i=$((i + 1)); done
 if kill -0 $child 2>/dev/null; then
@@ -259,7 +259,7 @@ wait_for "started for Ctrl-C" "Remove Before Takeoff - hangar"
 keys C-c
 wait_for "Ctrl-C is a quit" "rbt ended: 0"
 restored "the terminal is restored after Ctrl-C"
-t kill-server
+stop_server
 
 # --- The mouse, when asked for: a click picks ------------------------------
 start --mouse
@@ -274,16 +274,16 @@ wait_for "a click picks a part" "> htail"
 t send-keys -t game -l "$(printf '\033[<0;60;10M')"
 t send-keys -t game -l "$(printf '\033[<0;60;10m')"
 wait_for "a click in the figures focuses them and picks one" ">best L/D"
-t kill-server
+stop_server
 
 # --- Faces -----------------------------------------------------------------
 start --ascii
 wait_for "--ascii draws the boxes in ASCII" "^+> Parts ---"
-t kill-server
+stop_server
 RBT_LOCALE=C start
 wait_for "so does a locale that is not UTF-8" "^+> Parts ---"
-t kill-server
+stop_server
 start --text
 wait_for "--text gives the text mode in a terminal too" "text mode"
-t kill-server
+stop_server
 exit 0

@@ -34,7 +34,7 @@ if [ "$(kept_files)" = 1 ]; then
 else
 	bad "one recovery file is written (found $(kept_files))"
 fi
-t kill-server
+stop_server
 
 KEEP_HOME=1 start
 wait_for "the next start offers it" "Unsaved changes to 'Trainer' were kept"
@@ -57,7 +57,7 @@ if [ "$(kept_files)" = 0 ] && ! t capture-pane -p -t game | grep -q "kept in"; t
 else
 	bad "nothing unsaved: nothing kept"
 fi
-t kill-server
+stop_server
 
 # --- The text mode at its readline prompt, sent SIGTERM -------------------
 KEEP_HOME=1 start --text
@@ -69,7 +69,7 @@ wait_for "the wing rotated" "Rotated 'wing' to 3 degrees"
 kill_game TERM
 wait_for "SIGTERM ends the text mode" "rbt ended: 143"
 wait_for "and says the work is kept" "'Sailplane' had unsaved changes"
-t kill-server
+stop_server
 
 KEEP_HOME=1 start --text
 wait_for "the next text session offers it" "Unsaved changes to 'Sailplane' were kept"

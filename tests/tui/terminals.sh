@@ -20,7 +20,7 @@ bin=$1
 launches=0
 # drop_server: the server ended and its socket file gone (tmux leaves it).
 drop_server() {
-	t kill-server 2>/dev/null
+	stop_server
 	[ -S "$sockdir/$sock" ] && rm -f "$sockdir/$sock"
 }
 sockdir=${TMUX_TMPDIR:-/tmp}/tmux-$(id -u)
