@@ -123,23 +123,8 @@ static bool lay_out_again(struct tui *t, MENU *menu, ITEM **items, int n,
 	unpost_menu(menu);
 	free_wins(g);
 	hangar_layout(t);
-	while (t->too_small && !t->quit) {
-		wint_t ch;
-		char name[32];
-		int kind;
-		tui_draw_too_small(t, stdscr, "(the catalog waits: make the window "
-		    "larger)");
-		doupdate();
-		kind = tui_get_key(t, stdscr, &ch);
-		if (kind == ERR)
-			continue;
-		tui_key_name(kind == KEY_CODE_YES, ch, name, sizeof name);
-		if (strcmp(name, "Resize") == 0)
-			hangar_layout(t);
-		else if (strcmp(name, "Esc") == 0 || strcmp(name, "q") == 0)
-			break;
-	}
-	if (t->too_small || t->quit) {
+	if (!tui_wait_for_room(t, "(the catalog waits: make the window "
+	    "larger)")) {
 		g->frame = g->sub = g->card = NULL;
 		return false;
 	}

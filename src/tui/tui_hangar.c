@@ -518,6 +518,25 @@ void tui_draw_too_small(struct tui *t, WINDOW *w, const char *waiting)
 	wnoutrefresh(w);
 }
 
+bool tui_wait_for_room(struct tui *t, const char *waiting)
+{
+	while (t->too_small && !t->quit) {
+		wint_t ch;
+		char name[32];
+		int kind;
+		tui_draw_too_small(t, stdscr, waiting);
+		doupdate();
+		if ((kind = tui_get_key(t, stdscr, &ch)) == ERR)
+			continue;
+		tui_key_name(kind == KEY_CODE_YES, ch, name, sizeof name);
+		if (strcmp(name, "Resize") == 0)
+			hangar_layout(t);
+		else if (strcmp(name, "Esc") == 0 || strcmp(name, "q") == 0)
+			return false;
+	}
+	return !t->quit;
+}
+
 WINDOW *tui_full_window(struct tui *t, WINDOW *old, int delay_ms)
 {
 	WINDOW *w;

@@ -67,6 +67,9 @@ void hangar_draw(struct tui *t);
 /* On a screen below the minimum, in w: the size it needs and has, and what
  * waits meanwhile ("(the designer waits: make the window larger)"). */
 void tui_draw_too_small(struct tui *t, WINDOW *w, const char *waiting);
+/* While the screen is too small, says so and waits for a resize; false
+ * when the player left (Esc, q) or the game is ending. */
+bool tui_wait_for_room(struct tui *t, const char *waiting);
 /* After a resize: the hangar laid out again and a window of the whole
  * screen in place of old (NULL: none), reading keys every delay_ms. */
 WINDOW *tui_full_window(struct tui *t, WINDOW *old, int delay_ms);

@@ -171,29 +171,6 @@ void popup_lines(struct tui *t, const char *title, char *const *lines,
 		int kind;
 		char name[32];
 
-		if (win == NULL) {
-			/* Too small to read a page on: it waits, open. */
-			tui_draw_too_small(t, stdscr, "(the page waits: make the "
-			    "window larger)");
-			doupdate();
-			kind = tui_get_key(t, stdscr, &ch);
-			if (t->quit)
-				break;
-			if (kind == ERR)
-				continue;
-			tui_key_name(kind == KEY_CODE_YES, ch, name, sizeof name);
-			if (strcmp(name, "Esc") == 0 || strcmp(name, "q") == 0)
-				break;
-			if (strcmp(name, "Resize") == 0) {
-				resized = true;
-				hangar_layout(t);
-				if (!t->too_small) {
-					hangar_draw(t);
-					win = page_window(t, lines, n, &h, &w, &inner, &total);
-				}
-			}
-			continue;
-		}
 		werase(win);
 		tui_box(t, win);
 		mvwprintw(win, 0, 2, " %.*s ", w - 8, title);
@@ -240,12 +217,13 @@ void popup_lines(struct tui *t, const char *title, char *const *lines,
 			win = NULL;
 			resized = true;
 			hangar_layout(t);
-			if (!t->too_small) {
-				hangar_draw(t);
-				win = page_window(t, lines, n, &h, &w, &inner, &total);
-				if (top > total - (h - 2))
-					top = total - (h - 2) > 0 ? total - (h - 2) : 0;
-			}
+			if (!tui_wait_for_room(t, "(the page waits: make the window "
+			    "larger)"))
+				break;
+			hangar_draw(t);
+			win = page_window(t, lines, n, &h, &w, &inner, &total);
+			if (top > total - (h - 2))
+				top = total - (h - 2) > 0 ? total - (h - 2) : 0;
 			continue;
 		}
 		if (strcmp(name, "Down") == 0 || strcmp(name, "j") == 0)
