@@ -7,8 +7,10 @@
 # counts as one test, and so does each check of tests/cli.sh, tests/man.sh
 # (the man page), tests/install.sh (make install and uninstall),
 # tests/faults.sh (saves killed, full and read-only disks), tests/hostile.sh
-# (hostile files, tests/hostile) and the scripts in tests/tui (the
-# full-screen face in tmux).
+# (hostile files, tests/hostile), tests/sessions.sh (a whole session with
+# speech on and under aviation units, each line checked for the other's
+# units and symbols) and the scripts in tests/tui (the full-screen face in
+# tmux).
 #   tests/run-suites.sh --no-home RBT_BINARY CMOCKA_PROGRAM...
 # runs only the cmocka programs and the transcripts, with HOME and the XDG
 # folders unset, as on an account with no home: what the game says about
@@ -102,8 +104,9 @@ failed=$((failed + $(grep -c '^\[  FAILED  \] cli:' "$log")))
 # The man page against the program's options, commands and keys; make
 # install and uninstall into a temporary prefix, the installed copy run as
 # a player would; saves killed, on a full disk and a read-only one; hostile
-# files, one of each class (each script's lines start with its name).
-for script in man install faults hostile; do
+# files, one of each class; a whole session spoken and in aviation units
+# (each script's lines start with its name).
+for script in man install faults hostile sessions; do
 	fresh_home
 	sh "$here/$script.sh" "$bin" >"$log" 2>&1
 	rc=$?

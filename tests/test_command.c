@@ -745,6 +745,52 @@ static void test_summary_and_keys(void **state)
 /* A mission's flown requirement judged by the player's own flight: the
  * tutorial's takeoff roll fails on its start design and passes once the
  * wing is fixed, said once. */
+/* Under aviation units the texts written in metres (a mission's lines, a
+ * drawing's description, the ranges a mission allows, a change's echo)
+ * are in feet and knots too, rounded as the figures are; with speech on,
+ * no symbol is left after a number, whatever wrote the line. */
+static void test_written_texts_in_units(void **state)
+{
+	struct session *s = *state;
+
+	assert_int_equal(run(s, "units aviation"), CMD_OK);
+	assert_int_equal(run(s, "mission start tutorial"), CMD_OK);
+	/* The tutorial's 28 m/s and 340 m, as its requirements say them. */
+	expect_output("stall at 54.4 kt or less, and to lift off within 1115 ft");
+	assert_int_equal(run(s, "mission requirements"), CMD_OK);
+	expect_output("needs at most 54.4 kt");
+	expect_output("needs at most 1115 ft");
+	/* A change gives the value as typed and in the player's units. */
+	assert_int_equal(run(s, "set wing span_m 3 --panel 2"), CMD_OK);
+	expect_output("to 3 m (9.8 ft; it was 2.2); its mass follows its area, "
+	    "now 253.5 lb.");
+	assert_int_equal(run(s, "describe"), CMD_OK);
+	expect_output("top view, described");
+	expect_output("front view, described");
+	expect_output("A fuselage 26.2 ft long");
+	assert_false(strstr(out.text, " m long") != NULL);
+	assert_int_equal(run(s, "plot power --describe"), CMD_OK);
+	expect_output("true airspeed (kt) across, power (hp) up");
+	assert_int_equal(run(s, "mission start hot-and-high"), CMD_OK);
+	expect_output("From a 5249 ft field");
+	assert_int_equal(run(s, "mission changes"), CMD_OK);
+	expect_output("power_kw from 60 kW (80 hp) to 150 kW (201 hp)");
+	assert_int_equal(run(s, "set engine power_kw 200"), CMD_OK);
+	expect_output("must stay from 80 hp to 201 hp here, and is 268 hp");
+	assert_int_equal(run(s, "undo"), CMD_OK);
+
+	assert_int_equal(run(s, "units metric"), CMD_OK);
+	assert_int_equal(run(s, "speech on"), CMD_OK);
+	assert_int_equal(run(s, "mission briefing"), CMD_OK);
+	expect_output("within 575 metres and still climb");
+	expect_output("20 kelvin hotter");
+	assert_int_equal(run(s, "set engine power_kw 134"), CMD_OK);
+	expect_output("to 134 kilowatts (it was 90)");
+	/* A command to type is left as it must be typed. */
+	assert_int_equal(run(s, "mission briefing"), CMD_OK);
+	expect_output("'analyze --field 1600 --isa-dt 20'");
+}
+
 static void test_mission_judged_in_flight(void **state)
 {
 	assert_int_equal(run(*state, "mission start tutorial"), CMD_OK);
@@ -764,11 +810,11 @@ static void test_mission_judged_in_flight(void **state)
 	assert_int_equal(run(*state, "throttle 100"), CMD_OK);
 	assert_int_equal(run(*state, "until liftoff"), CMD_OK);
 	expect_output("Mission: met in flight (takeoff: the ground roll 326 m, "
-	    "needs at most 340)");
+	    "needs at most 340 m)");
 	assert_int_equal(run(*state, "mission requirements"), CMD_OK);
 	expect_output("met (the autopilot's flight, as submit judges it); your "
 	    "last flight: met (takeoff: the ground roll 326 m, needs at most "
-	    "340)");
+	    "340 m)");
 	/* A headwind shortens the roll: such a flight does not count. */
 	assert_int_equal(run(*state, "abort"), CMD_OK);
 	assert_int_equal(run(*state, "fly --wind 10"), CMD_OK);
@@ -789,7 +835,7 @@ static void test_the_rules_as_they_happen(void **state)
 	assert_int_equal(run(s, "mission start draggy"), CMD_OK);
 	assert_int_equal(run(s, "set fuselage length_m 12"), CMD_OK);
 	expect_output("Mission: outside what it allows: the length_m of "
-	    "'fuselage' must stay from 7 to 10 here, and is 12");
+	    "'fuselage' must stay from 7 m to 10 m here, and is 12 m");
 	assert_int_equal(run(s, "set wing span_m 3.2 --panel 2"), CMD_OK);
 	expect_output("Mission: outside what it allows: 'wing' may not be "
 	    "changed in this mission (its span_m was)");
@@ -1307,6 +1353,8 @@ int main(void)
 		cmocka_unit_test_setup_teardown(test_line_splitting, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_help, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_summary_and_keys, setup,
+		    teardown),
+		cmocka_unit_test_setup_teardown(test_written_texts_in_units, setup,
 		    teardown),
 		cmocka_unit_test_setup_teardown(test_mission_judged_in_flight, setup,
 		    teardown),

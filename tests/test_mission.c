@@ -552,7 +552,7 @@ static void test_allowed_changes(void **state)
 	assert_true(mission_changes_allowed(&m, &d, why, sizeof why));
 	d.parts[design_find_part(&d, "wing")].panels[1][1].span_m = 6.0;
 	assert_false(mission_changes_allowed(&m, &d, why, sizeof why));
-	assert_non_null(strstr(why, "the span_m of 'wing' must stay from 1 to 5"));
+	assert_non_null(strstr(why, "the span_m of 'wing' must stay from 1 m to 5 m"));
 	d = m.start;
 	d.parts[design_find_part(&d, "wing")].panels[1][0].sweep_deg = 5.0;
 	assert_false(mission_changes_allowed(&m, &d, why, sizeof why));

@@ -122,7 +122,7 @@ static void test_trainer_views(void **state)
 	 * lesson. */
 	assert_non_null(strstr(text, "Its panels from the root: 2.50 m of "
 	    "1.63 m chord with slotted flaps over 100 % of it, 3.00 m tapering "
-	    "from 1.63 to 1.12 m of chord with slotted flaps over 20 % of it."));
+	    "from 1.63 m to 1.12 m of chord with slotted flaps over 20 % of it."));
 	assert_non_null(strstr(text, "Fuel in tanks at 2.32 m aft"));
 	assert_non_null(strstr(text, "210 kg at 2.10 m"));
 	describe_airplane(&trainer, VIEW_SIDE, &marks, text, sizeof text);

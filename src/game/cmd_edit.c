@@ -278,10 +278,12 @@ static void say_breaches(struct session *s, const struct design *before,
 		mission_breaches(m, before, add_breach, &was);
 	mission_breaches(m, after, add_breach, &now);
 	for (int i = 0; i < now.n; i++)
-		if (!listed(&was, now.why[i]))
+		if (!listed(&was, now.why[i])) {
+			char *why = report_text_in(s, now.why[i]);
 			session_printf(s, "Mission: outside what it allows: %s ('mission "
-			    "changes' says what it allows; 'undo' takes it back).",
-			    now.why[i]);
+			    "changes' says what it allows; 'undo' takes it back).", why);
+			free(why);
+		}
 	if (now.n == 0 && was.n > 0)
 		session_printf(s, "Mission: within what it allows again.");
 }
@@ -1139,7 +1141,8 @@ enum cmd_status cmd_set(struct session *s, const struct cmd_call *c)
 	const struct design_param *row;
 	struct design_part *p;
 	const char *key = c->argv[2], *value = c->argv[3];
-	char what[DESIGN_ID_SIZE + 256], was[64] = "";
+	char what[DESIGN_ID_SIZE + 256], was[64] = "", typed[128], mass[64];
+	char other[64 + 2];
 	int i, p0 = 0, p1 = 0, s0 = 0, s1 = 0;
 	double v;
 
@@ -1170,6 +1173,9 @@ enum cmd_status cmd_set(struct session *s, const struct cmd_call *c)
 	if (!cmd_arg_number(s, value, row->key, row->min, row->max, row->unit,
 	    &v))
 		return CMD_ERROR;
+	report_typed(s, v, row->unit, typed, sizeof typed, other, sizeof other);
+	if (other[0] != '\0')
+		strcat(other, "; ");
 	if (row->scope == PARAM_PART) {
 		snprintf(was, sizeof was, "%.4g", design_param_get(row, p));
 		*design_param_ref(row, p) = v;
@@ -1184,17 +1190,15 @@ enum cmd_status cmd_set(struct session *s, const struct cmd_call *c)
 		 * bigger wing is not free. */
 		if (area > 0.0 && design_part_planform_area(p) != area) {
 			p->mass_kg *= design_part_planform_area(p) / area;
-			snprintf(what, sizeof what, "Set the %s of '%s' to %g%s%s (it "
-			    "was %s); its mass follows its area, now %.1f %s.",
-			    row->label, p->id, v, row->unit[0] ? " " : "",
-			    report_unit(s, row->unit), was, p->mass_kg,
-			    report_unit(s, "kg"));
+			report_format_in(s, p->mass_kg, Q_MASS, mass, sizeof mass);
+			snprintf(what, sizeof what, "Set the %s of '%s' to %s (%sit "
+			    "was %s); its mass follows its area, now %s.",
+			    row->label, p->id, typed, other, was, mass);
 			return change(s, &d, what);
 		}
 	}
-	snprintf(what, sizeof what, "Set the %s of '%s' to %g%s%s (it was %s).",
-	    row->label, p->id, v, row->unit[0] ? " " : "",
-	    report_unit(s, row->unit), was);
+	snprintf(what, sizeof what, "Set the %s of '%s' to %s (%sit was %s).",
+	    row->label, p->id, typed, other, was);
 	return change(s, &d, what);
 }
 

@@ -530,9 +530,12 @@ enum cmd_status cmd_autopilot(struct session *s, const struct cmd_call *c)
 	}
 	r->helper = true;
 	if (r->plan.level_off)
+	{
+		char at[160];
+		report_typed_pair(s, alt, "m", true, at, sizeof at);
 		session_printf(s, "The helper climbs at %.0f %% throttle and levels "
-		    "off at %.0f m above the field.", 100.0 * r->plan.climb_throttle,
-		    alt);
+		    "off at %s above the field.", 100.0 * r->plan.climb_throttle, at);
+	}
 	else
 		session_printf(s, "The helper climbs at %.1f degrees of pitch and "
 		    "%.0f %% throttle.", r->plan.climb_pitch_rad / DEG,
@@ -837,8 +840,10 @@ static void say_mission_hint(struct session *s)
 	mission_judge(m, session_design(s), t, res);
 	for (int i = 0; i < m->n_requirements; i++)
 		if (!res[i].met) {
-			session_printf(s, "T.B.D.: '%s' is not met yet. %s",
+			char line[1024];
+			snprintf(line, sizeof line, "'%s' is not met yet. %s",
 			    m->requirements[i].id, m->requirements[i].hint);
+			report_tbd(s, line);
 			return;
 		}
 	{

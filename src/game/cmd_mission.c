@@ -624,11 +624,15 @@ static enum cmd_status verb_list(struct session *s)
 
 static void say_briefing(struct session *s, const struct mission *m)
 {
-	session_printf(s, "%s: %s", m->title, m->goal);
+	{
+		char *goal = report_text_in(s, m->goal);
+		session_printf(s, "%s: %s", m->title, goal);
+		free(goal);
+	}
 	for (int i = 0; i < m->n_story; i++)
-		session_printf(s, "T.B.D.: %s", m->story[i]);
+		report_tbd(s, m->story[i]);
 	for (int i = 0; i < m->n_briefing; i++)
-		session_printf(s, "T.B.D.: %s", m->briefing[i]);
+		report_tbd(s, m->briefing[i]);
 }
 
 /* The session's conditions set to where m is judged, said when they
@@ -707,9 +711,9 @@ static enum cmd_status verb_requirements(struct session *s)
 	return report_end(r);
 }
 
-/* "twist_deg from -6 to 6, taper from 0.3 to 1, mass_kg" */
-static void allowed_text(const struct allowed_change *a, char *buf,
-    size_t size)
+/* "twist_deg from -6 deg to 6 deg, taper from 0.3 to 1, mass_kg" */
+static void allowed_text(struct session *s, const struct allowed_change *a,
+    char *buf, size_t size)
 {
 	size_t used = 0;
 
@@ -719,12 +723,17 @@ static void allowed_text(const struct allowed_change *a, char *buf,
 		return;
 	}
 	for (int k = 0; k < a->n_params && used < size; k++) {
-		if (isfinite(a->min[k]))
-			snprintf(buf + used, size - used, "%s%s from %g to %g",
-			    k ? ", " : "", a->params[k], a->min[k], a->max[k]);
-		else
+		const char *u = design_param_unit(a->params[k]);
+		char lo[160], hi[160];
+		if (isfinite(a->min[k])) {
+			report_typed_pair(s, a->min[k], u, false, lo, sizeof lo);
+			report_typed_pair(s, a->max[k], u, false, hi, sizeof hi);
+			snprintf(buf + used, size - used, "%s%s from %s to %s",
+			    k ? ", " : "", a->params[k], lo, hi);
+		} else {
 			snprintf(buf + used, size - used, "%s%s", k ? ", " : "",
 			    a->params[k]);
+		}
 		used = strlen(buf);
 	}
 }
@@ -742,7 +751,7 @@ static enum cmd_status verb_changes(struct session *s)
 	if (m->n_allowed == 0 && !m->may_add_parts && !m->may_remove_parts)
 		report_note(r, "nothing", "nothing: the figures are the question");
 	for (int i = 0; i < m->n_allowed; i++) {
-		allowed_text(&m->allowed[i], text, sizeof text);
+		allowed_text(s, &m->allowed[i], text, sizeof text);
 		report_note(r, m->allowed[i].part, text);
 	}
 	report_bool(r, "may_add_parts", "parts may be added", m->may_add_parts);
@@ -764,7 +773,7 @@ static enum cmd_status verb_hint(struct session *s)
 	mission_judge(m, session_design(s), t, res);
 	for (int i = 0; i < m->n_requirements; i++)
 		if (!res[i].met) {
-			session_printf(s, "T.B.D.: %s", m->requirements[i].hint[0] ?
+			report_tbd(s, m->requirements[i].hint[0] ?
 			    m->requirements[i].hint : "That one is not met yet. 'why' on "
 			    "its figure shows what moves it.");
 			return CMD_OK;
@@ -795,7 +804,7 @@ static enum cmd_status verb_submit(struct session *s)
 		int step = session_mission_step(s);
 		/* A tutorial waiting for the pass says its own next line. */
 		if (step >= m->n_steps || strcmp(m->steps[step].until, "passed") != 0)
-			session_printf(s, "T.B.D.: %s", m->success[0] ? m->success :
+			report_tbd(s, m->success[0] ? m->success :
 			    "Passed. I am as surprised as you are.");
 		session_emit(s, EVENT_MISSION_PASSED, 0.0, m->id);
 	} else if (!fair)

@@ -124,7 +124,7 @@ enum cmd_status cmd_atmosphere(struct session *s, const struct cmd_call *c)
 	struct atmo_state a;
 	struct report *r;
 	double h, dt = cmd_number(c, "isa-dt", 0.0);
-	char title[96];
+	char title[256], at[160];
 
 	if (!cmd_arg_number(s, c->argv[1], "ALTITUDE_M", ATMO_ALTITUDE_MIN_M,
 	    ATMO_ALTITUDE_MAX_M, "m", &h))
@@ -133,7 +133,8 @@ enum cmd_status cmd_atmosphere(struct session *s, const struct cmd_call *c)
 		session_errorf(s, "no atmosphere there");
 		return CMD_ERROR;
 	}
-	snprintf(title, sizeof title, "Atmosphere at %.0f m, ISA %+.0f K:", h, dt);
+	report_typed_pair(s, h, "m", true, at, sizeof at);
+	snprintf(title, sizeof title, "Atmosphere at %s, ISA %+.0f K:", at, dt);
 	r = report_begin(s, title);
 	report_value(r, "altitude_m", "altitude", h, Q_ALTITUDE);
 	report_value(r, "isa_offset_k", "ISA offset", dt, Q_TEMP_DIFF);

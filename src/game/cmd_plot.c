@@ -365,6 +365,89 @@ static bool flight_plot(struct session *s, const char *what, struct plot *p)
 	return true;
 }
 
+/* An axis in the session's units: its label's unit and every value on it
+ * (the dotted line and the least span too, for x). */
+static void axis_in_units(struct session *s, const char **label, char *buf,
+    size_t size, struct plot *p, bool x)
+{
+	static const struct { const char *metric, *aviation; double factor; }
+	    units[] = {
+		{ "(m/s)", "(kt)", 1.0 / 0.514444 },
+		{ "(m)", "(ft)", 1.0 / 0.3048 },
+		{ "(kW)", "(hp)", 1.0 / 0.745700 },
+	};
+	size_t n = strlen(*label);
+
+	if (session_units(s) != UNITS_AVIATION)
+		return;
+	for (size_t i = 0; i < sizeof units / sizeof units[0]; i++) {
+		size_t m = strlen(units[i].metric);
+		double f = units[i].factor;
+		if (n < m || strcmp(*label + n - m, units[i].metric) != 0)
+			continue;
+		snprintf(buf, size, "%.*s%s", (int)(n - m), *label,
+		    units[i].aviation);
+		*label = buf;
+		for (int k = 0; k < p->n_series; k++)
+			for (int j = 0; j < p->series[k].n; j++)
+				*(x ? &p->series[k].x[j] : &p->series[k].y[j]) *= f;
+		if (x) {
+			p->x_mark *= f;
+			p->x_span_min *= f;
+		} else {
+			p->y_span_min *= f;
+		}
+		return;
+	}
+}
+
+/* The points that carry a plot's lesson, in the figures' own numbers. */
+static void plot_note(struct session *s, const char *what,
+    const struct plot_input *in, struct plot *p)
+{
+	const struct perf_figures *f = &in->f;
+	char a[64], b[64];
+
+	if (strcmp(what, "power") == 0 && isfinite(f->max_speed_mps)) {
+		/* The dotted line said here, rounded as the figures are. */
+		report_format_in(s, f->best_ld_speed_mps, Q_SPEED, b, sizeof b);
+		p->x_mark_name = NULL;
+		report_format_in(s, f->max_speed_mps, Q_SPEED, a, sizeof a);
+		snprintf(p->note, sizeof p->note, f->max_speed_at_vmo ?
+		    "The dotted line is the best lift-to-drag speed, %s. The top "
+		    "speed, %s, is the structure's limit (VMO): available power "
+		    "still exceeds what is required there." :
+		    "The dotted line is the best lift-to-drag speed, %s. Where "
+		    "required and available cross, at %s, is the top speed in "
+		    "level flight; the widest gap below it is the most power to "
+		    "spare for climbing.", b, a);
+	} else if (strcmp(what, "polar") == 0 && isfinite(f->best_ld)) {
+		const struct plot_series *r = &p->series[0];
+		int best = -1;
+		for (int i = 0; i < r->n; i++)
+			if (r->x[i] > 0.0 && (best < 0 ||
+			    r->y[i] / r->x[i] > r->y[best] / r->x[best]))
+				best = i;
+		if (best < 0)
+			return;
+		report_format_in(s, f->best_ld, Q_RATIO, a, sizeof a);
+		snprintf(p->note, sizeof p->note, "The steepest line from the "
+		    "origin touches the polar near C_L %.3f, C_D %.4f: its slope is "
+		    "the best lift-to-drag ratio, %s.", r->y[best], r->x[best], a);
+	} else if (strcmp(what, "lift") == 0 && p->series[0].n > 0) {
+		const struct plot_series *r = &p->series[0];
+		int top = 0;
+		for (int i = 1; i < r->n; i++)
+			if (r->y[i] > r->y[top])
+				top = i;
+		report_format_in(s, r->x[top] * M_PI / 180.0, Q_ANGLE, a, sizeof a);
+		report_format_in(s, f->cl_max_clean, Q_COEFF, b, sizeof b);
+		snprintf(p->note, sizeof p->note, "C_L peaks at %.3f at %s with the "
+		    "elevator neutral; trimmed, with the tail holding the nose, the "
+		    "airplane's C_L,max is %s.", r->y[top], a, b);
+	}
+}
+
 enum cmd_status cmd_plot(struct session *s, const struct cmd_call *c)
 {
 	static struct plot_input in;
@@ -375,7 +458,7 @@ enum cmd_status cmd_plot(struct session *s, const struct cmd_call *c)
 	bool words = cmd_given(c, "describe") || session_speech(s);
 	struct grid *g;
 	struct report *r;
-	char text[4096], *row, *wide;
+	char text[4096], *row, *wide, x_label[64], y_label[64];
 	int page = session_page_width(s);
 	int width = (int)cmd_number(c, "width", page >= PLOT_W_MIN ?
 	    (page < PLOT_W ? page : PLOT_W) : PLOT_W);
@@ -404,6 +487,21 @@ enum cmd_status cmd_plot(struct session *s, const struct cmd_call *c)
 	g = grid_create(width, height);
 	row = xcalloc((size_t)width + 1, 1);
 	wide = xcalloc(4 * (size_t)width + 1, 1);
+	if (!section && strcmp(what, "drag") != 0) {
+		if (!flown) {
+			if (strcmp(what, "polar") == 0)
+				polar(&in, &p);
+			else if (strcmp(what, "lift") == 0)
+				lift(&in, &p);
+			else if (strcmp(what, "spanload") == 0)
+				spanload(&in, &p);
+			else
+				power(&in, &p);
+			plot_note(s, what, &in, &p);
+		}
+		axis_in_units(s, &p.x_label, x_label, sizeof x_label, &p, true);
+		axis_in_units(s, &p.y_label, y_label, sizeof y_label, &p, false);
+	}
 	if (flown || section) {
 		render_plot(g, &p);
 		describe_plot(&p, text, sizeof text);
@@ -415,14 +513,6 @@ enum cmd_status cmd_plot(struct session *s, const struct cmd_call *c)
 		render_bars(g, &b);
 		describe_bars(&b, text, sizeof text);
 	} else {
-		if (strcmp(what, "polar") == 0)
-			polar(&in, &p);
-		else if (strcmp(what, "lift") == 0)
-			lift(&in, &p);
-		else if (strcmp(what, "spanload") == 0)
-			spanload(&in, &p);
-		else
-			power(&in, &p);
 		render_plot(g, &p);
 		describe_plot(&p, text, sizeof text);
 	}

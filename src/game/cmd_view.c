@@ -5,6 +5,7 @@
  * on. The drawings come from render/, which knows nothing of terminals.
  */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <cjson/cJSON.h>
@@ -103,6 +104,31 @@ static bool section_for(struct session *s, const struct cmd_call *c,
 	return true;
 }
 
+/* The drawing's key: only the marks it holds ("Key: C centre of mass, N
+ * neutral point. "), or "" for none. */
+static void view_key(const struct grid *g, char *buf, size_t size)
+{
+	static const struct { char mark; const char *words; } marks[] = {
+		{ 'C', "C centre of mass" }, { 'N', "N neutral point" },
+		{ 'T', "T centre of thrust" }, { '*', "* propeller" },
+		{ '=', "= flaps" },
+	};
+	char row[VIEW_W + 1];
+	size_t n = 0;
+
+	buf[0] = '\0';
+	for (size_t i = 0; i < sizeof marks / sizeof marks[0]; i++) {
+		bool found = false;
+		for (int y = 0; y < grid_used_rows(g) && !found; y++)
+			found = strchr(grid_row(g, y, row), marks[i].mark) != NULL;
+		if (found && n < size)
+			n += (size_t)snprintf(buf + n, size - n, "%s%s", n == 0 ?
+			    "Key: " : ", ", marks[i].words);
+	}
+	if (n > 0 && n < size)
+		snprintf(buf + n, size - n, ". ");
+}
+
 static enum cmd_status show(struct session *s, const struct cmd_call *c,
     bool words)
 {
@@ -113,7 +139,7 @@ static enum cmd_status show(struct session *s, const struct cmd_call *c,
 	struct report *r;
 	char name[DESIGN_NAME_SIZE + DESIGN_ID_SIZE + 8], text[4096];
 	char title[sizeof name + 64];
-	char row[VIEW_W + 1], wide[4 * VIEW_W + 1];
+	char row[VIEW_W + 1], wide[4 * VIEW_W + 1], key[160];
 	cJSON *rows;
 	int v = view_or_say(s, c->argv[1]);
 
@@ -142,7 +168,13 @@ static enum cmd_status show(struct session *s, const struct cmd_call *c,
 		r = report_begin(s, title);
 		report_string(r, "view", "view", v == 3 ? "section" :
 		    view_name((enum view)v));
-		report_string(r, "description", "in words", text);
+		if (session_json(s)) {
+			report_string(r, "description", "in words", text);
+		} else {
+			char *said = report_text_in(s, text);
+			report_string(r, "description", "in words", said);
+			free(said);
+		}
 		rows = cJSON_CreateArray();
 		for (int y = 0; y < grid_used_rows(g); y++)
 			cJSON_AddItemToArray(rows, cJSON_CreateString(grid_row(g, y,
@@ -154,13 +186,17 @@ static enum cmd_status show(struct session *s, const struct cmd_call *c,
 	}
 	/* The picture itself, its rows as they are, then the key. */
 	session_printf(s, "%s", title);
-	for (int y = 0; y < grid_used_rows(g); y++)
-		session_printf(s, "%s", session_draw_utf8(s) ?
+	for (int y = 0; y < grid_used_rows(g); y++) {
+		/* The scale bar's length in the player's units. */
+		char *shown = report_text_in(s, session_draw_utf8(s) ?
 		    grid_row_utf8(g, y, wide, sizeof wide) : grid_row(g, y, row));
-	session_printf(s, "%s'describe %s' says it in words.", v == 3 ? "" :
-	    "Key: C centre of mass, N neutral point, T centre of thrust, "
-	    "* propeller, = flaps. ", v == 3 ? "section" :
-	    view_name((enum view)v));
+		session_printf(s, "%s", shown);
+		free(shown);
+	}
+	if (v != 3)
+		view_key(g, key, sizeof key);
+	session_printf(s, "%s'describe %s' says it in words.", v == 3 ? "" : key,
+	    v == 3 ? "section" : view_name((enum view)v));
 	grid_free(g);
 	return CMD_OK;
 }
@@ -172,5 +208,18 @@ enum cmd_status cmd_view(struct session *s, const struct cmd_call *c)
 
 enum cmd_status cmd_describe(struct session *s, const struct cmd_call *c)
 {
-	return show(s, c, true);
+	static const char *const views[] = { "top", "side", "front" };
+	enum cmd_status st = CMD_OK;
+
+	if (c->argc > 1)
+		return show(s, c, true);
+	/* With no view named, the three of the airplane, one after another. */
+	for (size_t i = 0; i < 3 && st == CMD_OK; i++) {
+		struct cmd_call one = *c;
+		char *argv[3] = { c->argv[0], (char *)views[i], NULL };
+		one.argc = 2;
+		one.argv = argv;
+		st = show(s, &one, true);
+	}
+	return st;
 }

@@ -12,6 +12,7 @@
 #include "../model/design.h"
 #include "../model/names.h"
 #include "../model/polar_file.h"
+#include "../model/spoken.h"
 #include "../physics/aero.h"
 #include "../physics/atmo.h"
 #include "../physics/clmax.h"
@@ -49,6 +50,14 @@ static void say(struct report *r, const char *equation, const char *numbers,
     const char *levers)
 {
 	report_string(r, "equation", "equation", equation);
+	if (report_session(r) != NULL &&
+	    session_verbosity(report_session(r)) == 2) {
+		/* For a listener: the mathematics in words, brackets and all. */
+		char words[1024];
+		spoken_equation(equation, words, sizeof words);
+		if (words[0] != '\0')
+			report_string(r, "equation_read", "the equation, read", words);
+	}
 	report_string(r, "with_numbers", "with this design's numbers (SI)",
 	    numbers);
 	report_string(r, "to_change_it", "to change it", levers);
@@ -781,7 +790,7 @@ static void why_takeoff(struct report *r, const struct why_ctx *x)
 	    "twice the mean acceleration, a = (T - D - mu (W - L)) / m; the "
 	    "simulator flies it step by step on the gear's springs, rotating at "
 	    "1.05 times the stall speed and lifting off when the wing lifts the "
-	    "weight, then climbs out at the lift-off's attitude to 15 m, the "
+	    "weight, then climbs out at the lift-off's attitude to 15 m (50 ft), the "
 	    "handbooks' obstacle", n,
 	    "a lower lift-off speed (more wing area, takeoff flaps, less weight) "
 	    "counts twice, as it is squared; more static thrust (a bigger "

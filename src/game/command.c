@@ -327,11 +327,12 @@ static const struct cmd_entry table[] = {
 	  "it in words instead.",
 	  1, 2, cmd_view, NULL, CMD_ARG_NONE, CMD_ARG_NONE,
 	  "looking at it" },
-	{ "describe", "top|side|front|section [DESIGN|PART|CODE]",
+	{ "describe", "[top|side|front|section [DESIGN|PART|CODE]]",
 	  "a view in words",
 	  "Says in sentences what 'view' draws: sizes, positions, and where the "
-	  "centre of mass sits against the neutral point.",
-	  1, 2, cmd_describe, NULL, CMD_ARG_NONE, CMD_ARG_NONE,
+	  "centre of mass sits against the neutral point; with no view named, "
+	  "the top, side and front views of the open design one after another.",
+	  0, 2, cmd_describe, NULL, CMD_ARG_NONE, CMD_ARG_NONE,
 	  "looking at it" },
 	{ "plot",
 	  "polar|lift|power|drag|spanload|section|path|altitude|airspeed|alpha "

@@ -620,6 +620,7 @@ enum flown_verdict flightrun_requirement(const struct flight_run *r,
 	double bound = q->compare == REQ_BETWEEN ? q->value2 : q->value;
 	double v;
 	bool decided = false, met = false;
+	enum qty kind;
 
 	why[0] = '\0';
 	*value = NAN;
@@ -652,11 +653,12 @@ enum flown_verdict flightrun_requirement(const struct flight_run *r,
 	if (!decided)
 		return FLOWN_UNDECIDED;
 	*value = v;
-	snprintf(why, size, "%s: %s %.0f %s, needs %s %g", q->id,
+	kind = q->figure == REQ_TAKEOFF_ROLL ? Q_GROUND : Q_TIME;
+	snprintf(why, size, "%s: %s %s, needs %s %s", q->id,
 	    q->figure == REQ_TAKEOFF_ROLL ? "the ground roll" :
-	    "the climb took", isfinite(v) ? v : 0.0,
-	    q->figure == REQ_TAKEOFF_ROLL ? "m" : "s",
-	    q->compare == REQ_AT_LEAST ? "at least" : "at most", bound);
+	    "the climb took", said(r->session, isfinite(v) ? v : 0.0, kind),
+	    q->compare == REQ_AT_LEAST ? "at least" : "at most",
+	    said(r->session, bound, kind));
 	return met ? FLOWN_MET : FLOWN_FAILED;
 }
 

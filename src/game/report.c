@@ -4,6 +4,7 @@
  */
 #include "report.h"
 
+#include <ctype.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -13,6 +14,7 @@
 #include <cjson/cJSON.h>
 
 #include "../model/numbers.h"
+#include "../model/spoken.h"
 #include "../model/xalloc.h"
 
 #define COLS_MAX 8
@@ -94,43 +96,9 @@ static const struct qty_text qty_texts[][2] = {
 	[Q_TEXT] = { { "", 1, 0 }, { "", 1, 0 } },
 };
 
-/* Units as words, for speech: a screen reader says "m/s" as letters. */
-static const char *spoken(const char *unit)
-{
-	static const char *const words[][2] = {
-		{ "m", "metres" }, { "ft", "feet" }, { "km", "kilometres" },
-		{ "NM", "nautical miles" }, { "m2", "square metres" },
-		{ "ft2", "square feet" }, { "m/s", "metres per second" },
-		{ "kt", "knots" }, { "ft/min", "feet per minute" },
-		{ "kg", "kilograms" }, { "lb", "pounds" }, { "N", "newtons" },
-		{ "kg/h", "kilograms an hour" }, { "lb/h", "pounds an hour" },
-		{ "lbf", "pounds of thrust" }, { "kW", "kilowatts" },
-		{ "hp", "horsepower" }, { "deg", "degrees" },
-		{ "per deg", "per degree" }, { "s", "seconds" }, { "K", "kelvin" },
-		{ "deg C", "degrees Celsius" }, { "Pa", "pascals" },
-		{ "hPa", "hectopascals" }, { "kg/m3", "kilograms per cubic metre" },
-		{ "slug/ft3", "slugs per cubic foot" }, { "Pa s", "pascal seconds" },
-		{ "kg/m2", "kilograms per square metre" },
-		{ "lb/ft2", "pounds per square foot" },
-		{ "W/kg", "watts per kilogram" }, { "hp/lb", "horsepower per pound" },
-		{ "%", "percent" }, { "% MAC", "percent of the mean chord" },
-		{ "rad/s", "radians per second" },
-		{ "kg m2", "kilogram square metres" },
-		{ "slug ft2", "slug square feet" },
-		{ "rpm", "revolutions a minute" },
-	};
-
-	for (size_t i = 0; i < sizeof words / sizeof words[0]; i++)
-		if (strcmp(words[i][0], unit) == 0)
-			return words[i][1];
-	return unit;
-}
-
 const char *report_unit(const struct session *s, const char *unit)
 {
-	if (strcmp(unit, "s") == 0 && s != NULL && session_speech(s))
-		return "seconds";
-	return s != NULL && session_speech(s) ? spoken(unit) : unit;
+	return s != NULL && session_speech(s) ? spoken_unit(unit) : unit;
 }
 
 /* Symbols a screen reader would spell out, as words. */
@@ -220,7 +188,7 @@ static void format_value(const struct report *r, double si, enum qty q,
 	format_number(r, si, q, buf, size);
 	if (t->unit[0] != '\0' && isfinite(si))
 		snprintf(buf + strlen(buf), size - strlen(buf), " %s",
-		    speech(r) ? spoken(t->unit) : t->unit);
+		    speech(r) ? spoken_unit(t->unit) : t->unit);
 	if (q == Q_TEMPERATURE && !aviation(r) &&
 	    isfinite(si))
 		snprintf(buf + strlen(buf), size - strlen(buf), " (%.1f degrees "
@@ -239,6 +207,147 @@ void report_format_in(struct session *s, double si, enum qty q, char *buf,
 	struct report r = { .s = s };
 
 	format_value(&r, si, q, buf, size);
+}
+
+/* Metric units a written text may hold, and the quantity each is. */
+static const struct {
+	const char *symbol;
+	double to_si;
+	enum qty q;
+} text_units[] = {
+	{ "m", 1.0, Q_GROUND }, { "km", 1000.0, Q_DISTANCE },
+	{ "m/s", 1.0, Q_SPEED }, { "km/h", 1.0 / 3.6, Q_SPEED },
+	{ "kg", 1.0, Q_MASS }, { "kW", 1000.0, Q_POWER }, { "m2", 1.0, Q_AREA },
+	{ "N", 1.0, Q_FORCE }, { "kg/h", 1.0 / 3600.0, Q_FUEL_FLOW },
+};
+
+struct text_in {
+	struct session *s;
+	const char *line;
+};
+
+/* A speed in a sentence about climbing or sinking is a vertical speed. */
+static bool about_climbing(const char *line, const char *at)
+{
+	const char *from = at - line > 60 ? at - 60 : line;
+	char before[64];
+
+	snprintf(before, sizeof before, "%.*s", (int)(at - from), from);
+	return strstr(before, "climb") != NULL || strstr(before, "sink") != NULL ||
+	    strstr(before, "vertical") != NULL;
+}
+
+/* The quantity a metric figure v written in unit is, and its SI value;
+ * false for a unit that is the same in every system (or unknown). */
+static bool metric_figure(double v, const char *unit, double *si,
+    enum qty *q)
+{
+	for (size_t i = 0; i < sizeof text_units / sizeof text_units[0]; i++) {
+		if (strcmp(text_units[i].symbol, unit) != 0)
+			continue;
+		*q = text_units[i].q;
+		if (*q == Q_GROUND && v < 100.0)
+			*q = Q_LENGTH;   /* "2.5 m": a part, to a decimal */
+		*si = v * text_units[i].to_si;
+		return true;
+	}
+	return false;
+}
+
+/* Whether the text before open (a '(') ends in a figure in other units
+ * than metric: "984 ft (300 m)". */
+static bool after_other_units(const char *line, const char *open)
+{
+	static const char *const other[] = { "ft", "kt", "lb", "hp", "NM",
+	    "ft/min", "lbf", "ft2", "lb/h" };
+	const char *end = open, *word;
+
+	while (end > line && end[-1] == ' ')
+		end--;
+	for (word = end; word > line && word[-1] != ' '; word--)
+		;
+	for (size_t i = 0; i < sizeof other / sizeof other[0]; i++)
+		if ((size_t)(end - word) == strlen(other[i]) &&
+		    strncmp(word, other[i], (size_t)(end - word)) == 0)
+			return true;
+	return false;
+}
+
+static bool number_in_units(void *user, const struct spoken_number *n,
+    char *buf, size_t size)
+{
+	const struct text_in *t = user;
+	char digits[64];
+	size_t k = 0;
+	double v, si;
+	enum qty q;
+
+	const char *after = n->exponent + n->exponent_length +
+	    (n->unit != NULL ? n->unit_gap + strlen(n->unit) : 0);
+
+	if (n->unit == NULL || n->exponent_length > 0)
+		return false;
+	/* "3 m (9.8 ft)" and "984 ft (300 m)" give both already. */
+	if (strncmp(after, " (", 2) == 0 && isdigit((unsigned char)after[2]))
+		return false;
+	if (n->text > t->line && n->text[-1] == '(' && *after == ')' &&
+	    after_other_units(t->line, n->text - 1))
+		return false;
+	for (size_t i = 0; i < n->length && k + 1 < sizeof digits; i++)
+		if (n->text[i] != ',')
+			digits[k++] = n->text[i];
+	digits[k] = '\0';
+	v = strtod(digits, NULL);
+	if (!metric_figure(v, n->unit, &si, &q))
+		return false;
+	if (q == Q_SPEED && about_climbing(t->line, n->text))
+		q = Q_CLIMB;
+	report_format_in(t->s, si, q, buf, size);
+	return true;
+}
+
+void report_typed(struct session *s, double v, const char *unit, char *buf,
+    size_t size, char *other, size_t other_size)
+{
+	double si;
+	enum qty q;
+
+	snprintf(buf, size, "%g%s%s", v, unit[0] ? " " : "",
+	    report_unit(s, unit));
+	other[0] = '\0';
+	if (s != NULL && session_units(s) == UNITS_AVIATION &&
+	    metric_figure(v, unit, &si, &q))
+		report_format_in(s, si, q, other, other_size);
+}
+
+void report_typed_pair(struct session *s, double v, const char *unit,
+    bool theirs_first, char *buf, size_t size)
+{
+	char typed[64], other[64];
+
+	report_typed(s, v, unit, typed, sizeof typed, other, sizeof other);
+	if (other[0] == '\0')
+		snprintf(buf, size, "%s", typed);
+	else
+		snprintf(buf, size, "%s (%s)", theirs_first ? other : typed,
+		    theirs_first ? typed : other);
+}
+
+char *report_text_in(struct session *s, const char *text)
+{
+	struct text_in t = { s, text };
+
+	if (s == NULL || session_units(s) != UNITS_AVIATION)
+		return xstrdup(text);
+	return spoken_rewrite_dup(text, number_in_units, &t);
+}
+
+void report_tbd(struct session *s, const char *text)
+{
+	char *said = report_text_in(s, text);
+
+	session_printf(s, "T.B.D.: %s", said);
+	free(said);
 }
 
 void report_wind_words(struct session *s, double wind_mps, double from_rad,
@@ -318,7 +427,8 @@ void report_group(struct report *r, const char *key, const char *heading)
 	r->indented = true;
 }
 
-static void add_pair(struct report *r, const char *label, const char *value)
+static void add_pair_as_written(struct report *r, const char *label,
+    const char *value)
 {
 	struct text_line *l;
 
@@ -327,6 +437,21 @@ static void add_pair(struct report *r, const char *label, const char *value)
 	snprintf(l->cells[0], CELL_LEN, "%s", label);
 	l->text = xstrdup(value);     /* a description may be long */
 	l->n_cells = 1;
+}
+
+/* A pair whose figures are in the player's units, but for an equation's
+ * numbers, which are SI by their label. */
+static void add_pair(struct report *r, const char *label, const char *value)
+{
+	char *shown;
+
+	if (strstr(label, "(SI)") != NULL) {
+		add_pair_as_written(r, label, value);
+		return;
+	}
+	shown = report_text_in(r->s, value);
+	add_pair_as_written(r, label, shown);
+	free(shown);
 }
 
 void report_value(struct report *r, const char *key, const char *label,
@@ -342,10 +467,26 @@ void report_value(struct report *r, const char *key, const char *label,
 		cJSON_AddNullToObject(r->group, key);
 }
 
+/* Keys whose value is a name, kept as written: "57.6 kW electric motor"
+ * is what the catalog calls it. */
+static bool names_something(const char *key)
+{
+	static const char *const keys[] = { "name", "design", "file", "id",
+	    "part", "title", "path" };
+
+	for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+		if (strcmp(key, keys[i]) == 0)
+			return true;
+	return false;
+}
+
 void report_string(struct report *r, const char *key, const char *label,
     const char *value)
 {
-	add_pair(r, label, value);
+	if (names_something(key))
+		add_pair_as_written(r, label, value);
+	else
+		add_pair(r, label, value);
 	cJSON_AddStringToObject(r->group, key, value);
 }
 
@@ -554,6 +695,11 @@ void report_row(struct report *r, const char *first, const double *values)
 	report_row_text(r, first, NULL, values);
 }
 
+struct session *report_session(const struct report *r)
+{
+	return r->s;
+}
+
 void report_note(struct report *r, const char *label, const char *text)
 {
 	add_pair(r, label, text);
@@ -576,7 +722,7 @@ void report_warning(struct report *r, const char *fmt, ...)
 	if (r->warnings == NULL)
 		r->warnings = cJSON_CreateArray();
 	cJSON_AddItemToArray(r->warnings, cJSON_CreateString(buf));
-	add_line(r, LINE_WARNING)->text = xstrdup(buf);
+	add_line(r, LINE_WARNING)->text = report_text_in(r->s, buf);
 }
 
 /* Widths of each column over the lines of a block starting at first. */

@@ -135,6 +135,28 @@ const char *report_unit(const struct session *s, const char *unit);
 void report_wind_words(struct session *s, double wind_mps, double from_rad,
     char *buf, size_t size);
 
+/* A written text (a mission's, a design's, a drawing's description) with
+ * each metric figure in it ("28 m/s", "1600 m") in session s's units,
+ * rounded as a report would; newly allocated (free it). */
+char *report_text_in(struct session *s, const char *text);
+
+/* A value as the player typed it, in unit (its usage line's: "3 m"),
+ * into buf; into other the same in the session's units when they differ
+ * ("9.8 ft"), else "". */
+void report_typed(struct session *s, double v, const char *unit, char *buf,
+    size_t size, char *other, size_t other_size);
+
+/* The same as one text: "3 m (9.8 ft)", or the player's first, "984 ft
+ * (300 m)", when theirs_first; "3 m" alone when the units agree. */
+void report_typed_pair(struct session *s, double v, const char *unit,
+    bool theirs_first, char *buf, size_t size);
+
+/* Says T.B.D.'s line (a mission's text, or the game's) in s's units. */
+void report_tbd(struct session *s, const char *text);
+
+/* The session the report speaks to (NULL outside any). */
+struct session *report_session(const struct report *r);
+
 /* A line of text only ("  label  text"), for what JSON gives another way. */
 void report_note(struct report *r, const char *label, const char *text);
 

@@ -11,9 +11,11 @@
 #include "../model/polar_file.h"
 #include "../model/design.h"
 #include "../model/sanitize.h"
+#include "../model/spoken.h"
 #include "../model/xalloc.h"
 #include "../mission/mission.h"
 #include "flightrun.h"
+#include "report.h"
 
 #define UNDO_MAX 32
 #define FAILED_LOADS_MAX 16
@@ -202,9 +204,9 @@ static void advance_step(struct session *s, enum session_event_kind kind,
 		return;
 	s->step++;
 	if (s->step < m->n_steps)
-		session_printf(s, "T.B.D.: %s", step_line(s, &m->steps[s->step]));
+		report_tbd(s, step_line(s, &m->steps[s->step]));
 	else
-		session_printf(s, "T.B.D.: %s", m->success[0] ? m->success :
+		report_tbd(s, m->success[0] ? m->success :
 		    "That is all of it. Go and fix something real.");
 }
 
@@ -228,6 +230,12 @@ static void emit_line(struct session *s, enum session_line kind,
 	char *shown = sanitize_dup(line, json ? SANITIZE_TABS :
 	    s->charset_utf8 ? 0 : SANITIZE_ASCII);
 
+	if (s->speech && !json) {
+		/* Whatever wrote the line, a screen reader hears no symbol. */
+		char *said = spoken_dup(shown);
+		free(shown);
+		shown = said;
+	}
 	remember(s, shown);
 	s->output(s->output_user, kind, shown);
 	free(shown);
@@ -807,7 +815,7 @@ void session_set_mission(struct session *s, struct mission *m)
 	s->mission = m;
 	s->step = 0;
 	if (m != NULL && m->n_steps > 0)
-		session_printf(s, "T.B.D.: %s", step_line(s, &m->steps[0]));
+		report_tbd(s, step_line(s, &m->steps[0]));
 }
 
 int session_mission_step(const struct session *s)

@@ -727,10 +727,11 @@ static bool param_ok(const struct allowed_change *a, const char *key,
 		return true;
 	for (int k = 0; k < a->n_params; k++)
 		if (strcmp(a->params[k], key) == 0) {
+			const char *u = design_param_unit(key), *gap = *u ? " " : "";
 			if (v < a->min[k] || v > a->max[k])
 				return msg_fail(why, size, "the %s of '%s' must stay from "
-				    "%g to %g here, and is %g", key, id, a->min[k],
-				    a->max[k], v);
+				    "%g%s%s to %g%s%s here, and is %g%s%s", key, id,
+				    a->min[k], gap, u, a->max[k], gap, u, v, gap, u);
 			return true;
 		}
 	return msg_fail(why, size, "only some of '%s' may change here, not its "

@@ -192,6 +192,14 @@ const struct design_param *design_param_find(const char *key,
 	return NULL;
 }
 
+const char *design_param_unit(const char *key)
+{
+	for (size_t i = 0; i < sizeof params / sizeof params[0]; i++)
+		if (strcmp(params[i].key, key) == 0)
+			return params[i].unit;
+	return "";
+}
+
 bool design_param_applies(const struct design_param *p,
     const struct design_part *part)
 {

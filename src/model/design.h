@@ -224,6 +224,10 @@ const struct design_param *design_params(size_t *n);
 const struct design_param *design_param_find(const char *key,
     enum param_scope scope, enum part_type type, enum prop_kind kind);
 
+/* The unit of the parameter key ("m" for span_m), "" for a pure number or
+ * a key that is not one. */
+const char *design_param_unit(const char *key);
+
 /* Whether parameter p belongs on this part. */
 bool design_param_applies(const struct design_param *p,
     const struct design_part *part);

@@ -116,8 +116,35 @@ void render_plot(struct grid *g, const struct plot *p)
 	}
 }
 
+/* The unit an axis's label ends with, "speed (m/s)": "m/s"; "" for none. */
+static void axis_unit(const char *label, char *buf, size_t size)
+{
+	const char *open = strrchr(label, '(');
+	size_t n = strlen(label);
+
+	buf[0] = '\0';
+	if (open != NULL && n > 0 && label[n - 1] == ')')
+		snprintf(buf, size, "%.*s", (int)(label + n - 1 - open - 1),
+		    open + 1);
+}
+
+/* v as n4() writes it, then its unit if it has one. */
+static const char *with_unit(double v, const char *unit)
+{
+	static char bufs[10][64];
+	static int next;
+	char *b = bufs[next++ % 10];
+
+	snprintf(b, sizeof bufs[0], "%s%s%s", n4(v), unit[0] ? " " : "", unit);
+	return b;
+}
+
 void describe_plot(const struct plot *p, char *buf, size_t size)
 {
+	char xu[32], yu[32];
+
+	axis_unit(p->x_label, xu, sizeof xu);
+	axis_unit(p->y_label, yu, sizeof yu);
 	buf[0] = '\0';
 	add(buf, size, "%s: %s across, %s up.", p->title, p->x_label,
 	    p->y_label);
@@ -138,13 +165,17 @@ void describe_plot(const struct plot *p, char *buf, size_t size)
 		if (first < 0)
 			continue;
 		add(buf, size, " %s (%c) runs from %s at %s to %s at %s; highest "
-		    "%s at %s, lowest %s at %s.", r->name, r->mark, n4(r->y[first]),
-		    n4(r->x[first]), n4(r->y[last]), n4(r->x[last]), n4(r->y[hi]),
-		    n4(r->x[hi]), n4(r->y[lo]), n4(r->x[lo]));
+		    "%s at %s, lowest %s at %s.", r->name, r->mark,
+		    with_unit(r->y[first], yu), with_unit(r->x[first], xu),
+		    with_unit(r->y[last], yu), with_unit(r->x[last], xu),
+		    with_unit(r->y[hi], yu), with_unit(r->x[hi], xu),
+		    with_unit(r->y[lo], yu), with_unit(r->x[lo], xu));
 	}
 	if (isfinite(p->x_mark) && p->x_mark_name != NULL)
 		add(buf, size, " The dotted line is %s, at %s.", p->x_mark_name,
-		    n4(p->x_mark));
+		    with_unit(p->x_mark, xu));
+	if (p->note[0] != '\0')
+		add(buf, size, " %s", p->note);
 }
 
 void render_bars(struct grid *g, const struct bars *b)

@@ -33,6 +33,9 @@ struct plot {
 	 * millimetres. */
 	double x_span_min, y_span_min;
 	const char *x_mark_name;    /* what it is: "stall" */
+	char note[512];             /* what carries the lesson, said after the
+	                             * series ("They cross at ...: the top
+	                             * speed."), or "" */
 };
 
 /* Draws p into g: the y axis on the left with its range, the x axis at the

@@ -400,7 +400,7 @@ static void describe_panels(const struct surface_def *s, char *buf,
 			add(buf, size, "%s %.2f m of %.2f m chord", k ? "," : "",
 			    p->span_m, p->root_chord_m);
 		else
-			add(buf, size, "%s %.2f m tapering from %.2f to %.2f m of chord",
+			add(buf, size, "%s %.2f m tapering from %.2f m to %.2f m of chord",
 			    k ? "," : "", p->span_m, p->root_chord_m, p->tip_chord_m);
 		if (p->flap != FLAP_NONE && p->flap_span_fraction > 0.0)
 			add(buf, size, " with %s flaps over %.0f %% of it",
@@ -485,7 +485,7 @@ static void describe_loads(const struct airplane_def *a, char *buf,
 	int heavy = 0;
 
 	for (int i = 0; i < a->n_tanks; i++)
-		add(buf, size, "%s %.2f m aft (%.0f of %.0f kg)%s", i ? "," :
+		add(buf, size, "%s %.2f m aft (%.0f kg of %.0f kg)%s", i ? "," :
 		    " Fuel in tanks at", a->tanks[i].x_m, a->tanks[i].fuel_kg,
 		    a->tanks[i].capacity_kg, i + 1 == a->n_tanks ? "." : "");
 	for (int i = 0; i < a->n_masses; i++)
