@@ -632,9 +632,9 @@ static void test_design_commands(void **state)
 	expect_output("Warning: at 1300.0 kg it is 143.0 kg over its maximum "
 	    "takeoff mass of 1157.0 kg");
 	assert_int_equal(run(*state, "analyze trainer --mass 500"), CMD_ERROR);
-	expect_output("--mass 500 kg: its parts alone weigh 978.0 kg");
+	expect_output("a mass of 500 kg: its parts alone weigh 978.0 kg");
 	assert_int_equal(run(*state, "analyze trainer --mass full"), CMD_ERROR);
-	expect_output("--mass is design, max or a mass in kg above 0, not 'full'");
+	expect_output("the mass is design, max or a mass in kg above 0, not 'full'");
 	assert_int_equal(run(*state, "analyze trainer"), CMD_OK);
 	expect_output("/designs/trainer.json), at 1157.0 kg (its "
 	    "maximum takeoff mass), cruising at");
@@ -937,6 +937,23 @@ static void test_one_truth_at_the_sessions_conditions(void **state)
 	assert_int_equal(run(s, "figures speeds"), CMD_OK);
 	expect_output("from a field at 1600 m, ISA +20 K");
 	expect_output(line);
+	/* analyze's JSON, unrounded, rounds to it; the debrief predicts it, and
+	 * the flight at the mission's field flies it. */
+	assert_int_equal(run(s, "analyze --json"), CMD_OK);
+	at = strstr(out.text, "\"takeoff_ground_roll_m\":");
+	assert_non_null(at);
+	assert_int_equal(lround(strtod(at + strlen("\"takeoff_ground_roll_m\":"),
+	    NULL)), atoi(roll));
+	assert_non_null(strstr(out.text, "\"field_elevation_m\":\t1600"));
+	assert_int_equal(run(s, "fly"), CMD_OK);
+	assert_int_equal(run(s, "throttle 100"), CMD_OK);
+	assert_int_equal(run(s, "until liftoff"), CMD_OK);
+	snprintf(line, sizeof line, "the ground roll %s m, needs at most", roll);
+	expect_output(line);
+	assert_int_equal(run(s, "debrief"), CMD_OK);
+	snprintf(line, sizeof line, "predicted %s m, flown %s m", roll, roll);
+	expect_output(line);
+	assert_int_equal(run(s, "abort"), CMD_OK);
 	/* Elsewhere, every answer moves but the requirement. */
 	assert_int_equal(run(s, "conditions field 0"), CMD_OK);
 	expect_output("whose                                  yours");
@@ -954,6 +971,49 @@ static void test_one_truth_at_the_sessions_conditions(void **state)
 	expect_output("the game's: sea level, a standard day, calm air");
 	assert_int_equal(run(s, "conditions isa-dt 99"), CMD_ERROR);
 	assert_int_equal(run(s, "conditions altitude 3"), CMD_USAGE);
+}
+
+/* The mass and the flaps are conditions too: set once, every answer is
+ * at them (the header, figures, why, the Now line, the flight and its
+ * debrief), and a mass the parts already exceed is refused. */
+static void test_conditions_mass_and_flaps(void **state)
+{
+	struct session *s = *state;
+	char roll[32], line[160];
+	const char *at;
+
+	assert_int_equal(run(s, "open trainer"), CMD_OK);
+	assert_int_equal(run(s, "conditions mass 500"), CMD_ERROR);
+	expect_output("its parts alone weigh 978.0 kg");
+	assert_int_equal(run(s, "conditions mass design"), CMD_OK);
+	expect_output("978.0 kg (as loaded)");
+	assert_int_equal(run(s, "conditions takeoff-flaps 50"), CMD_ERROR);
+	expect_output("from 0 to 40 deg");   /* its slotted flaps' travel */
+	assert_int_equal(run(s, "conditions takeoff-flaps 10"), CMD_OK);
+	expect_output("takeoff flaps                          10.00 deg");
+	assert_int_equal(run(s, "figures speeds"), CMD_OK);
+	expect_output("Trainer (not saved yet), at 978.0 kg (as loaded), cruising");
+	at = strstr(out.text, "takeoff ground roll ");
+	assert_non_null(at);
+	assert_int_equal(sscanf(at, "takeoff ground roll %31[0-9] m", roll), 1);
+	assert_int_equal(run(s, "why stall"), CMD_OK);
+	expect_output("at 978.0 kg (as loaded)");
+	assert_int_equal(run(s, "set gear mass_kg 60"), CMD_OK);
+	assert_int_equal(run(s, "undo"), CMD_OK);
+	expect_output("Now: mass 978.0 kg");
+	snprintf(line, sizeof line, "takeoff roll %s m.", roll);
+	expect_output(line);
+	assert_int_equal(run(s, "fly"), CMD_OK);
+	expect_output("Flaps 10 degrees, the conditions' takeoff flaps");
+	assert_int_equal(run(s, "throttle 100"), CMD_OK);
+	assert_int_equal(run(s, "until liftoff"), CMD_OK);
+	assert_int_equal(run(s, "debrief"), CMD_OK);
+	snprintf(line, sizeof line, "predicted %s m, flown ", roll);
+	expect_output(line);
+	assert_int_equal(run(s, "abort"), CMD_OK);
+	assert_int_equal(run(s, "conditions reset"), CMD_OK);
+	assert_int_equal(run(s, "figures speeds"), CMD_OK);
+	expect_output("at 1157.0 kg (its maximum takeoff mass)");
 }
 
 /* A mission file of the player's own, in $XDG_DATA_HOME/rbt/missions
@@ -1353,6 +1413,8 @@ int main(void)
 		cmocka_unit_test_setup_teardown(test_line_splitting, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_help, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_summary_and_keys, setup,
+		    teardown),
+		cmocka_unit_test_setup_teardown(test_conditions_mass_and_flaps, setup,
 		    teardown),
 		cmocka_unit_test_setup_teardown(test_written_texts_in_units, setup,
 		    teardown),

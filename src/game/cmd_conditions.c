@@ -7,12 +7,15 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <cjson/cJSON.h>
 
 #include "../mission/mission.h"
 #include "../physics/atmo.h"
+#include "../physics/lift.h"
+#include "../physics/mass.h"
 #include "commands.h"
 #include "report.h"
 
@@ -23,6 +26,8 @@ void cmd_conditions_for(struct session *s, const struct design *d,
 {
 	const struct session_conditions *sc = session_conditions(s);
 
+	double full = lift_flap_full_rad(design_flap_kind(d)) / DEG;
+
 	design_conditions(d, pc);
 	pc->field_elevation_m = sc->field_m;
 	pc->isa_offset_k = sc->isa_dt_k;
@@ -30,6 +35,11 @@ void cmd_conditions_for(struct session *s, const struct design *d,
 	pc->wind_from_rad = sc->wind_from_rad;
 	if (sc->cruise_set)
 		pc->cruise_altitude_m = sc->cruise_m;
+	/* Flaps in degrees, as a setting of this design's own travel. */
+	if (sc->takeoff_flaps_set && full > 0.0)
+		pc->takeoff_flap_setting = fmin(sc->takeoff_flaps_deg / full, 1.0);
+	if (sc->landing_flaps_set && full > 0.0)
+		pc->landing_flap_setting = fmin(sc->landing_flaps_deg / full, 1.0);
 }
 
 bool cmd_conditions_of_call(struct session *s, const struct cmd_call *c,
@@ -91,6 +101,10 @@ struct cJSON *cmd_conditions_json(const struct perf_conditions *pc)
 	cJSON_AddNumberToObject(o, "wind_m_s", pc->wind_mps);
 	cJSON_AddNumberToObject(o, "wind_from_rad", pc->wind_from_rad);
 	cJSON_AddBoolToObject(o, "rough_surface", pc->rough_surface);
+	cJSON_AddNumberToObject(o, "takeoff_flap_setting",
+	    pc->takeoff_flap_setting);
+	cJSON_AddNumberToObject(o, "landing_flap_setting",
+	    pc->landing_flap_setting);
 	return o;
 }
 
@@ -113,6 +127,45 @@ void cmd_conditions_from_mission(struct session *s, const struct mission *m)
 		}
 	}
 	session_set_conditions(s, &c);
+}
+
+/* The mass line of `conditions`: the mass asked and what it comes to on
+ * the open design. */
+static void say_mass(struct session *s, struct report *r,
+    const struct design *d)
+{
+	const char *asked = session_conditions(s)->mass;
+	struct airplane_def a;
+	struct mass_props mp;
+	char err[256], words[256];
+
+	if (d == NULL || !design_to_airplane(d, &a, NULL, err, sizeof err)) {
+		report_string(r, "mass", "mass", asked[0] ? asked :
+		    "the maximum takeoff mass where the design states one");
+		return;
+	}
+	cmd_conditions_airplane(s, d, &a);
+	if (mass_properties(&a, &mp) != PHYS_OK)
+		return;
+	cmd_mass_words(s, d, &a, mp.mass_kg, words, sizeof words);
+	report_value(r, "mass_kg", asked[0] ? "mass, asked" : "mass (the game's)",
+	    mp.mass_kg, Q_MASS);
+	report_note(r, "mass, in words", words);
+}
+
+/* A flap line of `conditions`: the session's degrees, or the design's. */
+static void say_flaps(struct report *r, const struct design *d,
+    const char *key, const char *label, bool set, double deg, double setting)
+{
+	char mine[64];
+
+	if (set) {
+		report_value(r, key, label, deg * DEG, Q_ANGLE);
+	} else if (d != NULL) {
+		snprintf(mine, sizeof mine, "%s (the design's)", label);
+		report_value(r, key, mine, lift_flap_deflection_rad(
+		    design_flap_kind(d), setting), Q_ANGLE);
+	}
 }
 
 /* Says the session's conditions, as `conditions` does. */
@@ -141,6 +194,13 @@ static enum cmd_status say_conditions(struct session *s)
 	} else {
 		report_value(r, "wind_m_s", "wind", 0.0, Q_SPEED);
 	}
+	say_mass(s, r, d);
+	say_flaps(r, d, "takeoff_flaps_rad", "takeoff flaps",
+	    sc->takeoff_flaps_set, sc->takeoff_flaps_deg,
+	    d != NULL ? pc.takeoff_flap_setting : 0.0);
+	say_flaps(r, d, "landing_flaps_rad", "landing flaps",
+	    sc->landing_flaps_set, sc->landing_flaps_deg,
+	    d != NULL ? pc.landing_flap_setting : 0.0);
 	if (sc->cruise_set)
 		report_value(r, "cruise_altitude_m", "cruise altitude",
 		    sc->cruise_m, Q_ALTITUDE);
@@ -153,15 +213,51 @@ static enum cmd_status say_conditions(struct session *s)
 	report_string(r, "source", "whose", sc->source[0] != '\0' ? sc->source :
 	    "the game's: sea level, a standard day, calm air");
 	report_note(r, "how", "'conditions field M', 'conditions isa-dt K', "
-	    "'conditions wind V [FROM_DEG]', 'conditions alt M' set one; "
-	    "'conditions reset' the game's. A requirement is judged at its own.");
+	    "'conditions wind V [FROM_DEG]', 'conditions alt M', 'conditions "
+	    "mass design|max|KG', 'conditions takeoff-flaps DEG', 'conditions "
+	    "landing-flaps DEG' set one; 'conditions reset' the game's. A "
+	    "requirement is judged at its own.");
 	return report_end(r);
+}
+
+/* Whether the open design (if any) can be flown at the mass asked. */
+static bool mass_or_say(struct session *s, const char *asked)
+{
+	const struct design *d = session_design(s);
+	struct airplane_def a;
+	char err[256];
+
+	if (d == NULL || !design_to_airplane(d, &a, NULL, err, sizeof err)) {
+		/* No design to try it on: only the word or number is checked. */
+		char *end;
+		double kg = strtod(asked, &end);
+		if (strcmp(asked, "design") == 0 || strcmp(asked, "max") == 0 ||
+		    (end != asked && *end == '\0' && isfinite(kg) && kg > 0.0))
+			return true;
+		session_errorf(s, "the mass is design, max or a mass in kg above 0, "
+		    "not '%s'", asked);
+		return false;
+	}
+	return cmd_load_mass(s, d, &a, asked, false);
+}
+
+/* Flaps in degrees, within what the open design's flaps travel. */
+static bool flaps_or_say(struct session *s, const char *text, double *deg)
+{
+	const struct design *d = session_design(s);
+	double full = d != NULL ? lift_flap_full_rad(design_flap_kind(d)) / DEG :
+	    LIFT_FLAP_TRAVEL_MAX_RAD / DEG;
+
+	if (d != NULL && design_flap_kind(d) == FLAP_NONE) {
+		session_errorf(s, "%s has no flaps", d->name);
+		return false;
+	}
+	return cmd_arg_number(s, text, "DEG", 0.0, round(full), "deg", deg);
 }
 
 static enum cmd_status conditions_usage(struct session *s)
 {
-	session_errorf(s, "usage: conditions [field M|isa-dt K|wind V "
-	    "[FROM_DEG]|alt M|reset]");
+	session_errorf(s, "usage: %s", CONDITIONS_USAGE);
 	return CMD_USAGE;
 }
 
@@ -201,6 +297,16 @@ enum cmd_status cmd_conditions(struct session *s, const struct cmd_call *c)
 		ok = cmd_arg_number(s, c->argv[2], "M", 0.0, 15000.0, "m", &v);
 		n.cruise_set = true;
 		n.cruise_m = v;
+	} else if (strcmp(what, "mass") == 0) {
+		ok = mass_or_say(s, c->argv[2]);
+		snprintf(n.mass, sizeof n.mass, "%s", strcmp(c->argv[2], "max") == 0 ?
+		    "" : c->argv[2]);
+	} else if (strcmp(what, "takeoff-flaps") == 0 ||
+	    strcmp(what, "landing-flaps") == 0) {
+		bool takeoff = what[0] == 't';
+		ok = flaps_or_say(s, c->argv[2], &v);
+		*(takeoff ? &n.takeoff_flaps_set : &n.landing_flaps_set) = true;
+		*(takeoff ? &n.takeoff_flaps_deg : &n.landing_flaps_deg) = v;
 	} else {
 		return conditions_usage(s);
 	}

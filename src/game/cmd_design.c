@@ -207,23 +207,25 @@ static bool airplane_of(struct session *s, const struct design *d,
 
 /* --- analyze --------------------------------------------------------------- */
 
-/* Loads a (from design d) to the mass --mass asks for: the parts' as
- * loaded (design), the maximum takeoff mass (max, design_to_airplane()'s
- * where d states one) or kilograms. False, said, for a word or number it
- * cannot take. */
-bool cmd_load_asked_mass(struct session *s, const struct cmd_call *c,
-    const struct design *d, struct airplane_def *a)
+/* Loads a (from design d) to the mass asked for: the parts' as loaded
+ * ("design"), the maximum takeoff mass ("max", design_to_airplane()'s
+ * where d states one; also NULL or "") or kilograms. False for a word or
+ * number it cannot take, said unless quiet (a's mass then unchanged). */
+bool cmd_load_mass(struct session *s, const struct design *d,
+    struct airplane_def *a, const char *asked, bool quiet)
 {
-	const char *asked = cmd_text(c, "mass");
 	const struct design_operations *o = &d->operations;
+	struct airplane_def tried;
 	char *end;
 	double kg;
 
-	if (asked == NULL || strcmp(asked, "max") == 0) {
-		if (asked != NULL && !o->stated[DESIGN_OP_MAX_MASS]) {
-			session_errorf(s, "%s states no maximum takeoff mass: 'operations "
-			    "max_takeoff_mass_kg KG' states one, or ask for '--mass design' "
-			    "or a mass in kg", d->name);
+	if (asked == NULL || asked[0] == '\0' || strcmp(asked, "max") == 0) {
+		if (asked != NULL && asked[0] != '\0' &&
+		    !o->stated[DESIGN_OP_MAX_MASS]) {
+			if (!quiet)
+				session_errorf(s, "%s states no maximum takeoff mass: "
+				    "'operations max_takeoff_mass_kg KG' states one, or ask "
+				    "for 'design' or a mass in kg", d->name);
 			return false;
 		}
 		return true;
@@ -235,21 +237,44 @@ bool cmd_load_asked_mass(struct session *s, const struct cmd_call *c,
 	kg = strtod(asked, &end);
 	if (end == asked || *end != '\0' || !isfinite(kg) || kg <= 0.0 ||
 	    kg > design_operation_info(DESIGN_OP_MAX_MASS)->max) {
-		session_errorf(s, "--mass is design, max or a mass in kg above 0, "
-		    "not '%s'", asked);
+		if (!quiet)
+			session_errorf(s, "the mass is design, max or a mass in kg above "
+			    "0, not '%s'", asked);
 		return false;
 	}
-	if (mass_load_to(a, kg) <= 0.0) {
+	tried = *a;
+	if (mass_load_to(&tried, kg) <= 0.0) {
 		struct mass_props parts;
-		if (mass_properties(a, &parts) == PHYS_OK &&
+		if (mass_properties(&tried, &parts) == PHYS_OK &&
 		    parts.mass_kg > kg + 0.05) {
 			char have[64];
+			if (quiet)
+				return false;
 			report_format_in(s, parts.mass_kg, Q_MASS, have, sizeof have);
-			session_errorf(s, "--mass %g kg: its parts alone weigh %s; "
+			session_errorf(s, "a mass of %g kg: its parts alone weigh %s; "
 			    "take payload or fuel out to fly it lighter", kg, have);
 			return false;
 		}
 	}
+	*a = tried;
+	return true;
+}
+
+bool cmd_load_asked_mass(struct session *s, const struct cmd_call *c,
+    const struct design *d, struct airplane_def *a)
+{
+	const char *asked = cmd_text(c, "mass");
+
+	return asked != NULL ? cmd_load_mass(s, d, a, asked, false) :
+	    cmd_conditions_airplane(s, d, a);
+}
+
+bool cmd_conditions_airplane(struct session *s, const struct design *d,
+    struct airplane_def *a)
+{
+	/* Another design than the one the mass was asked for may not take it
+	 * (its parts heavier): then its own, as the header says. */
+	cmd_load_mass(s, d, a, session_conditions(s)->mass, true);
 	return true;
 }
 
@@ -1140,7 +1165,8 @@ enum cmd_status cmd_simulate(struct session *s, const struct cmd_call *c)
 	FILE *trace = NULL;
 
 	if (!design_of_call(s, c, &d, path, sizeof path) ||
-	    !airplane_of(s, &d, path, &a, &map, &table))
+	    !airplane_of(s, &d, path, &a, &map, &table) ||
+	    !cmd_conditions_airplane(s, &d, &a))
 		return CMD_ERROR;
 	memset(&start, 0, sizeof start);
 	memset(&plan, 0, sizeof plan);

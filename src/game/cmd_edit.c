@@ -119,6 +119,7 @@ static void say_key_figures(struct session *s, const struct design *d)
 			session_printf(s, "Not yet an airplane: %s", err);
 		return;
 	}
+	cmd_conditions_airplane(s, d, &a);
 	cmd_conditions_for(s, d, &pc);
 	now_words(s, &pc, now, sizeof now);
 	if ((st = perf_figures(&a, t, &pc, &f)) != PHYS_OK) {
@@ -168,6 +169,7 @@ static bool figures_of(struct session *s, const struct design *d,
 
 	cmd_conditions_for(s, d, &pc);
 	return t != NULL && design_to_airplane(d, &a, NULL, err, sizeof err) &&
+	    cmd_conditions_airplane(s, d, &a) &&
 	    perf_figures(&a, t, &pc, f) == PHYS_OK && f->trimmable;
 }
 
@@ -1141,7 +1143,7 @@ enum cmd_status cmd_set(struct session *s, const struct cmd_call *c)
 	const struct design_param *row;
 	struct design_part *p;
 	const char *key = c->argv[2], *value = c->argv[3];
-	char what[DESIGN_ID_SIZE + 256], was[64] = "", typed[128], mass[64];
+	char what[DESIGN_ID_SIZE + 512], was[64] = "", typed[128], mass[64];
 	char other[64 + 2];
 	int i, p0 = 0, p1 = 0, s0 = 0, s1 = 0;
 	double v;

@@ -240,6 +240,7 @@ enum cmd_status cmd_fly(struct session *s, const struct cmd_call *c)
 		session_errorf(s, "it cannot fly yet: %s", err);
 		return CMD_ERROR;
 	}
+	cmd_conditions_airplane(s, d, &a);
 	if ((t = session_clmax(s, &note)) == NULL) {
 		session_errorf(s, "the section table is missing: %s", note);
 		return CMD_ERROR;
@@ -251,10 +252,10 @@ enum cmd_status cmd_fly(struct session *s, const struct cmd_call *c)
 	}
 	preflight(s, &a, t);
 	memset(&start, 0, sizeof start);
-	design_conditions(d, &pc);
+	cmd_conditions_for(s, d, &pc);
 	start.rough_surface = pc.rough_surface;
 	field_and_day(s, c, &start);
-	/* The design's takeoff flaps set, as its figures take off with (a
+	/* The conditions' takeoff flaps set, as the figures take off with (a
 	 * glider is launched clean). */
 	start.flap_setting = a.n_engines > 0 && a.lattice.flap_kind !=
 	    FLAP_NONE ? pc.takeoff_flap_setting : 0.0;
@@ -279,6 +280,13 @@ enum cmd_status cmd_fly(struct session *s, const struct cmd_call *c)
 		return CMD_ERROR;
 	}
 	r->session = s;   /* its events in the player's units */
+	r->conditions = pc;
+	r->conditions.field_elevation_m = start.field_elevation_m;
+	r->conditions.isa_offset_k = start.isa_offset_k;
+	r->conditions.wind_mps = start.wind_mps;
+	r->conditions.wind_from_rad = start.wind_from_rad;
+	snprintf(r->mass_asked, sizeof r->mass_asked, "%s",
+	    session_conditions(s)->mass);
 	if (!start.airborne)
 		/* The lift-off's pitch in whole degrees, to climb away at. */
 		r->sim.controls.pitch_target_rad = fmax(FLIGHT_CLIMB_PITCH_RAD,
@@ -309,9 +317,11 @@ enum cmd_status cmd_fly(struct session *s, const struct cmd_call *c)
 	else
 		say_takeoff_plan(s, &a, t, &start, &pc);
 	if (!start.airborne && start.flap_setting > 0.0)
-		session_printf(s, "Flaps %.0f degrees, the design's takeoff flaps "
+		session_printf(s, "Flaps %.0f degrees, the %s takeoff flaps "
 		    "('flaps 0' raises them).", lift_flap_deflection_rad(
-		    a.lattice.flap_kind, start.flap_setting) * 180.0 / M_PI);
+		    a.lattice.flap_kind, start.flap_setting) * 180.0 / M_PI,
+		    session_conditions(s)->takeoff_flaps_set ? "conditions'" :
+		    "design's");
 	brief_reading(s, r);
 	return CMD_OK;
 }
@@ -803,17 +813,11 @@ static void predicted_against_flown(struct session *s, struct report *rep,
 	struct perf_figures f;
 	char err[256];
 
-	/* At the flight's own field, day, wind and surface, the design's
-	 * flaps. */
-	design_conditions(&r->design, &pc);
-	pc.field_elevation_m = r->sim.field_elevation_m;
-	pc.isa_offset_k = r->sim.isa_offset_k;
-	pc.wind_mps = r->sim.wind_mps;
-	pc.wind_from_rad = r->sim.wind_from_rad;
-	pc.rough_surface = r->sim.rough_surface;
+	/* At the flight's own field, day, wind, mass and flaps. */
+	pc = r->conditions;
 	if (r->glider || t == NULL || !design_to_airplane(&r->design, &a, NULL,
-	    err, sizeof err) || perf_figures(&a, t, &pc, &f) != PHYS_OK ||
-	    !f.trimmable)
+	    err, sizeof err) || !cmd_load_mass(s, &r->design, &a, r->mass_asked,
+	    true) || perf_figures(&a, t, &pc, &f) != PHYS_OK || !f.trimmable)
 		return;
 	report_table(rep, "takeoff_roll", "Takeoff ground roll, predicted by "
 	    "the analysis and flown", NULL, NULL, 2, keys, labels, q_ground);

@@ -36,6 +36,7 @@ static bool airplane_for(struct session *s, const struct cmd_call *c,
 			session_errorf(s, "nothing to draw yet: %s", err);
 			return false;
 		}
+		cmd_conditions_airplane(s, open, a);
 		design_airplane_keep_part(a, &map, part);
 		if (a->n_surfaces + a->n_bodies + a->n_engines == 0) {
 			session_errorf(s, "'%s' is a %s: it has no shape to draw (it is "
@@ -62,6 +63,7 @@ static bool airplane_for(struct session *s, const struct cmd_call *c,
 		session_errorf(s, "nothing to draw yet: %s", err);
 		return false;
 	}
+	cmd_conditions_airplane(s, open, a);
 	snprintf(name, name_size, "%s", open->name);
 	if (!view_marks_of(a, marks))
 		memset(marks, 0, sizeof *marks);

@@ -302,12 +302,15 @@ static const struct cmd_entry table[] = {
 	  "stick fixed, each with what a pilot feels of it).",
 	  0, 1, cmd_figures, analyze_options, CMD_ARG_NONE, CMD_ARG_NONE,
 	  "looking at it" },
-	{ "conditions", "[field M|isa-dt K|wind V [FROM_DEG]|alt M|reset]",
+	{ "conditions", CONDITIONS_USAGE,
 	  "the field, day, wind and cruise of the figures",
 	  "Without arguments, shows the conditions every figure is found at: "
 	  "the field's elevation, the day's offset from the standard "
 	  "atmosphere, a steady wind over the field (from FROM_DEG off the "
-	  "runway's heading, 0 into the nose, 90 from the right) and the "
+	  "runway's heading, 0 into the nose, 90 from the right), the mass "
+	  "(KG, or 'design' for the parts as loaded, 'max' for the maximum "
+	  "takeoff mass, the game's where the design states one), the takeoff "
+	  "and landing flaps in degrees (the design's unless set) and the "
 	  "cruise altitude (the design's own unless set). With one, sets it "
 	  "for this session; 'reset' gives back sea level, a standard day, "
 	  "calm air and the design's cruise. figures, analyze, why, plot, the "

@@ -61,6 +61,8 @@ enum cmd_status cmd_mission(struct session *s, const struct cmd_call *c);
 enum cmd_status cmd_mission_begin(struct session *s, const char *id);
 
 /* cmd_conditions.c */
+#define CONDITIONS_USAGE "[field M|isa-dt K|wind V [FROM_DEG]|alt M|mass KG|" \
+	"takeoff-flaps DEG|landing-flaps DEG|reset]"
 enum cmd_status cmd_conditions(struct session *s, const struct cmd_call *c);
 /* The conditions of d's figures: the design's operations, then the
  * session's conditions over them. */
@@ -127,11 +129,18 @@ enum cmd_status cmd_simulate(struct session *s, const struct cmd_call *c);
 
 enum cmd_status cmd_figures(struct session *s, const struct cmd_call *c);
 
-/* Loads a to the mass c's --mass asks for (design, max or kilograms; the
- * design's maximum takeoff mass, as design_to_airplane() loads it, when
- * not given); false, said, for a mass it cannot be flown at. */
+/* Loads a to the mass asked ("design", "max" or kilograms; "" or NULL
+ * the design's maximum takeoff mass, as design_to_airplane() loads it);
+ * false for a mass it cannot be flown at, said unless quiet. */
+bool cmd_load_mass(struct session *s, const struct design *d,
+    struct airplane_def *a, const char *asked, bool quiet);
+/* The same for c's --mass, else the session's conditions' mass. */
 bool cmd_load_asked_mass(struct session *s, const struct cmd_call *c,
     const struct design *d, struct airplane_def *a);
+/* Loads a to the session's conditions' mass (its own where the design
+ * cannot take it); true. */
+bool cmd_conditions_airplane(struct session *s, const struct design *d,
+    struct airplane_def *a);
 /* "1157.0 kg (its maximum takeoff mass)", "(as loaded)", for a header. */
 void cmd_mass_words(struct session *s, const struct design *d,
     const struct airplane_def *a, double mass_kg, char *buf, size_t size);

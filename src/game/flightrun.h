@@ -14,6 +14,7 @@
 #include "../mission/mission.h"
 #include "../model/design.h"
 #include "../physics/flight.h"
+#include "../physics/perf.h"
 #include "../physics/pilot.h"
 #include "session.h"
 
@@ -25,6 +26,11 @@
 struct flight_run {
 	struct flight_sim sim;
 	struct design design;        /* as it was when the tag was pulled */
+	/* The conditions it was flown at (the session's when the tag was
+	 * pulled, and the flight's own field, day and wind): the debrief
+	 * predicts at these. */
+	struct perf_conditions conditions;
+	char mass_asked[24];         /* session_conditions' mass then */
 	struct pilot_plan plan;
 	struct session *session;     /* whose units its events speak in (NULL:
 	                              * metric) */

@@ -242,6 +242,13 @@ struct session_conditions {
 	double wind_mps, wind_from_rad;   /* from, 0 straight down the runway */
 	bool cruise_set;
 	double cruise_m;
+	/* The mass of the figures and flights, as typed: "design" (the parts
+	 * as loaded), "max" (the maximum takeoff mass) or kilograms; "" the
+	 * game's (the maximum where the design states one). */
+	char mass[24];
+	/* The takeoff and landing flaps in degrees, over the design's own. */
+	bool takeoff_flaps_set, landing_flaps_set;
+	double takeoff_flaps_deg, landing_flaps_deg;
 	bool from_mission; /* a mission's start set them */
 	char source[96];   /* whose they are, in words ("" the game's) */
 };

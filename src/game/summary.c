@@ -134,6 +134,7 @@ int summary_rows_of(struct session *s, const struct design *d,
 	}
 	if (!design_to_airplane(d, &a, NULL, why, size))
 		return 0;
+	cmd_conditions_airplane(s, d, &a);
 	cmd_conditions_for(s, d, &pc);
 	if ((st = perf_figures(&a, t, &pc, &f)) != PHYS_OK) {
 		snprintf(why, size, "its figures cannot be worked out (%s)",
