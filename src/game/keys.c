@@ -144,6 +144,8 @@ static const struct key_binding bindings[] = {
 	  "abort" },
 	{ AREA_FLIGHT, "Esc", ACT_END, NULL,
 	  "leave the flight: the debrief", "debrief" },
+	{ AREA_FLIGHT, ":", ACT_PROMPT, "", "type any command (the flight "
+	  "holds while you type)", NULL },
 	{ AREA_FLIGHT, "?", ACT_HELP, NULL, "every key", NULL },
 
 	/* Everywhere. */

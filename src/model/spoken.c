@@ -101,9 +101,11 @@ static const struct unit_words *unit_at(const char *p)
 {
 	for (size_t i = 0; i < N_UNITS; i++) {
 		size_t n = strlen(units[i].symbol);
-		char end = p[n];
-		if (strncmp(p, units[i].symbol, n) == 0 && !isalnum((unsigned char)end)
-		    && end != '/' && end != '_')
+		char end;
+		if (strncmp(p, units[i].symbol, n) != 0)
+			continue;      /* p may end before n: p[n] is read only now */
+		end = p[n];
+		if (!isalnum((unsigned char)end) && end != '/' && end != '_')
 			return &units[i];
 	}
 	return NULL;

@@ -332,10 +332,9 @@ static void draw_gauges(struct flight_ui *f, const struct flight_run *r)
 	gauge(f, y++, "fuel", s->fuel_kg, Q_MASS, "");
 	snprintf(more, sizeof more, "%.2f g", s->load_factor);
 	mvwprintw(f->win, y++, 2, "%-9s %s", "load", more);
-	/* Rounded to whole degrees first: 359.7 reads 0, as a compass does. */
-	snprintf(more, sizeof more, "%.0f deg", fmod(round(s->psi_rad / DEG) +
-	    360.0, 360.0));
-	mvwprintw(f->win, y++, 2, "%-9s %s", "heading", more);
+	/* From the runway's heading, signed, as `instruments` says it: one
+	 * number in both faces, never 0 here and 360 there. */
+	gauge(f, y++, "heading", s->psi_rad, Q_ANGLE, "off the runway");
 	gauge(f, y++, "distance", s->x_m, Q_DISTANCE, "");
 	mvwprintw(f->win, y++, 2, "%-9s %s", "helper", r->helper ?
 	    "flying: climb or level" : !c->pitch_autopilot &&
@@ -662,6 +661,18 @@ void flight_screen(struct tui *t)
 		} else if (b->action == ACT_HELP) {
 			tui_show_keys(t, AREA_FLIGHT);
 			last = now_s();     /* the page held the flight */
+		} else if (b->action == ACT_PROMPT) {
+			/* Any command, as in the hangar; time holds while it is
+			 * typed, and the screen is the flight's again after. */
+			if (prompt_read(t, "", line, sizeof line) && line[0] != '\0') {
+				tui_run_command(t, line);
+				f.out_seen = 0;
+				log_output(&f);
+			}
+			f.win = tui_full_window(t, f.win, 1000 / t->fps);
+			last = now_s();
+			if (session_flight(t->s) != r)
+				break;      /* the command ended it, or began another */
 		} else if (key_command_line(b, &(struct key_context){
 		    .control = control_value, .user = &f }, line, sizeof line)) {
 			tui_run_command(t, line);

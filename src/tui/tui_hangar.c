@@ -426,7 +426,8 @@ static void draw_figures(struct tui *t)
 }
 
 /* What the last command said, wrapped into the status's two rows: from
- * its first error, or else from its first line. */
+ * its first error, or else from T.B.D.'s last line (the next step, which a
+ * long answer would push out of sight), or else from its first line. */
 static void draw_status(struct tui *t)
 {
 	int width = t->w - 2, from = -1, rows = 0;
@@ -436,15 +437,20 @@ static void draw_status(struct tui *t)
 	for (int i = 0; i < t->n_out && from < 0; i++)
 		if (t->out_error[i])
 			from = i;
+	for (int i = t->n_out - 1; i >= 0 && from < 0; i--)
+		if (strncmp(t->out[i], "T.B.D.: ", 8) == 0)
+			from = i;
 	if (from < 0)
 		from = 0;
 	for (int i = from; i < t->n_out && rows < 64; i++) {
 		const char *p = t->out[i];
 		do {
+			/* The second row keeps room for the "(o: all of it)". */
+			int w = rows == 0 ? width : width - 16;
 			row[rows].line = i;
 			row[rows].offset = (int)(p - t->out[i]);
-			row[rows++].len = tui_wrap(p, width);
-			p += tui_wrap(p, width);
+			row[rows++].len = tui_wrap(p, w);
+			p += tui_wrap(p, w);
 			while (*p == ' ')
 				p++;
 		} while (*p != '\0' && rows < 64);
