@@ -85,6 +85,11 @@ static void test_grid(void **state)
 		grid_text(g, 0, 1, "-|+/\\*=");
 		assert_string_equal(grid_row_utf8(g, 1, wide, sizeof wide),
 		    "\u2500\u2502\u253c\u2571\u2572\u2022=");
+		/* An axis's number keeps its minus sign; a line into a digit
+		 * stays a line. */
+		grid_text(g, 0, 2, " -5.4 --3");
+		assert_string_equal(grid_row_utf8(g, 2, wide, sizeof wide),
+		    " -5.4 \u2500\u25003");
 	}
 	grid_clear(g);
 	assert_int_equal(grid_used_rows(g), 0);

@@ -853,13 +853,15 @@ static void say_mission_hint(struct session *s)
 	{
 		char why[512];
 		if (!mission_changes_allowed(m, session_design(s), why, sizeof why)) {
-			session_printf(s, "T.B.D.: every requirement is met, but not "
+			char line[700];
+			snprintf(line, sizeof line, "every requirement is met, but not "
 			    "within what the mission allows: %s.", why);
+			report_tbd(s, line);
 			return;
 		}
 	}
-	session_printf(s, "T.B.D.: every requirement is met by the design; "
-	    "'mission submit' hands it in.");
+	report_tbd(s, "every requirement is met by the design; 'mission submit' "
+	    "hands it in.");
 }
 
 enum cmd_status cmd_debrief(struct session *s, const struct cmd_call *c)
@@ -867,14 +869,19 @@ enum cmd_status cmd_debrief(struct session *s, const struct cmd_call *c)
 	struct flight_run *r = flight_or_say(s, false);
 	const struct flight_state *st;
 	struct report *rep;
-	char why[200], title[DESIGN_NAME_SIZE + 32];
+	char why[200], title[DESIGN_NAME_SIZE + 320];
 
 	(void)c;
 	if (r == NULL)
 		return CMD_ERROR;
 	st = &r->sim.s;
-	snprintf(title, sizeof title, "Debrief of the %s flight:",
-	    r->design.name);
+	{
+		/* Its headline first: how it ended, and when. */
+		char t_s[64];
+		report_format_in(s, st->t_s, Q_TIME, t_s, sizeof t_s);
+		snprintf(title, sizeof title, "Debrief of the %s flight: %s, after "
+		    "%s:", r->design.name, flightrun_ending(r, why, sizeof why), t_s);
+	}
 	rep = report_begin(s, title);
 	report_string(rep, "design", "design", r->design.name);
 	report_string(rep, "end_reason", "how it ended",

@@ -778,8 +778,7 @@ static enum cmd_status verb_hint(struct session *s)
 			    "its figure shows what moves it.");
 			return CMD_OK;
 		}
-	session_printf(s, "T.B.D.: Everything is met. Submit it before you break "
-	    "something.");
+	report_tbd(s, "Everything is met. Submit it before you break something.");
 	return CMD_OK;
 }
 
@@ -807,11 +806,14 @@ static enum cmd_status verb_submit(struct session *s)
 			report_tbd(s, m->success[0] ? m->success :
 			    "Passed. I am as surprised as you are.");
 		session_emit(s, EVENT_MISSION_PASSED, 0.0, m->id);
-	} else if (!fair)
-		session_printf(s, "T.B.D.: Clever, but that is not the job: %s. "
+	} else if (!fair) {
+		char line[700];
+		snprintf(line, sizeof line, "Clever, but that is not the job: %s. "
 		    "'undo' it, or 'mission retry' to start over.", why);
-	else
+		report_tbd(s, line);
+	} else {
 		verb_hint(s);
+	}
 	return CMD_OK;
 }
 

@@ -1439,6 +1439,15 @@ enum cmd_status cmd_why(struct session *s, const struct cmd_call *c)
 	r = report_begin(s, title);
 	report_json(r, "conditions", cmd_conditions_json(&x.c));
 	e->explain(r, &x);
+	if (report_first_value(r) != NULL) {
+		/* The figure itself in the first line, its conditions after. */
+		const char *v = report_first_value(r);
+		char headline[sizeof title + 256];
+		snprintf(headline, sizeof headline, "Why %s %s%s, at %s, %s:",
+		    e->what, strncmp(v, "cannot be found", 15) == 0 ? "" : "is ", v,
+		    mass, where);
+		report_set_title(r, headline);
+	}
 	if (x.a.load.mass_kg > 0.0) {
 		char load[64], text[700];
 		report_format(r, x.a.load.mass_kg, Q_MASS, load, sizeof load);

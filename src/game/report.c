@@ -695,6 +695,22 @@ void report_row(struct report *r, const char *first, const double *values)
 	report_row_text(r, first, NULL, values);
 }
 
+const char *report_first_value(const struct report *r)
+{
+	for (int i = 0; i < r->n_lines; i++)
+		if (r->lines[i].kind == LINE_PAIR)
+			return r->lines[i].text;
+	return NULL;
+}
+
+void report_set_title(struct report *r, const char *title)
+{
+	if (r->n_lines == 0 || r->lines[0].kind != LINE_TITLE)
+		return;
+	free(r->lines[0].text);
+	r->lines[0].text = xstrdup(title);
+}
+
 struct session *report_session(const struct report *r)
 {
 	return r->s;

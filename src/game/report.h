@@ -154,6 +154,13 @@ void report_typed_pair(struct session *s, double v, const char *unit,
 /* Says T.B.D.'s line (a mission's text, or the game's) in s's units. */
 void report_tbd(struct session *s, const char *text);
 
+/* The text of the report's first value ("27.4 m/s"), NULL for none: a
+ * title can say the answer's headline. */
+const char *report_first_value(const struct report *r);
+
+/* Replaces the report's title (begun with one). */
+void report_set_title(struct report *r, const char *title);
+
 /* The session the report speaks to (NULL outside any). */
 struct session *report_session(const struct report *r);
 

@@ -1,6 +1,8 @@
 /* Character grids: see grid.h. */
 #include "grid.h"
 
+#include <ctype.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -96,7 +98,12 @@ const char *grid_row_utf8(const struct grid *g, int y, char *buf,
 
 	grid_row(g, y, ascii);
 	for (const char *c = ascii; *c != '\0' && n + 5 < size; c++) {
-		const char *u = *c == '-' ? "\u2500" : *c == '|' ? "\u2502" :
+		/* A minus sign, before a number's digit and after no line, is
+		 * one still: "-5.493" on an axis, not a line into it. */
+		bool minus = *c == '-' && (c[1] == '.' || isdigit((unsigned char)c[1]))
+		    && (c == ascii || c[-1] == ' ');
+		const char *u = minus ? NULL : *c == '-' ? "\u2500" :
+		    *c == '|' ? "\u2502" :
 		    *c == '+' ? "\u253c" : *c == '/' ? "\u2571" :
 		    *c == '\\' ? "\u2572" : *c == '*' ? "\u2022" : NULL;
 		if (u != NULL) {

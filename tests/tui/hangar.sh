@@ -36,7 +36,7 @@ keys Tab Tab
 wait_for "Tab moves the focus to the figures" "> Figures"
 # Mass, load to its maximum, margin, loading, C_D0, Oswald e: the stall.
 keys Down Down Down Down Down Down Down Enter
-wait_for "Enter on a figure asks why" "Why the stall speed is what it is"
+wait_for "Enter on a figure asks why" "Why the stall speed is [0-9]"
 keys Escape
 wait_gone "Esc closes the page" "─ why stall ─"
 
