@@ -6,7 +6,8 @@
  * twice (1 and 4 MiB: the check must stay near-linear), and `rbt analyze`
  * as a whole process (wall time and peak memory) beside a program that
  * does nothing but link the same libraries (bench/idle.c), the median of
- * 21 runs of each, taken in turns. Each prints one line: name, value,
+ * 21 runs of each, taken in turns; and grading a class of 30 designs
+ * (`rbt mission grade`) as a process. Each prints one line: name, value,
  * unit.
  *
  * Usage: bench_design PATH/TO/rbt [PATH/TO/idle] (run from the source
@@ -162,6 +163,48 @@ static void bench_process(const char *bin, const char *idle)
 	    "milliseconds (median of %d); rbt analyze takes %.3g more\n",
 	    1e3 * idle_s[RUNS / 2], RUNS, 1e3 * (rbt_s[RUNS / 2] -
 	    idle_s[RUNS / 2]));
+}
+
+/* `rbt mission grade tutorial FOLDER --csv` over a class of 30 designs
+ * (the trainer's file, copied): the median of 5 runs, and each design's
+ * share. The tutorial's takeoff is flown by the autopilot for each. */
+static void bench_grade(const char *bin)
+{
+	enum { RUNS = 5, CLASS = 30 };
+	double run_s[RUNS];
+	long peak_kb = 0;
+	char dir[] = "/tmp/rbt-bench-class-XXXXXX", rbt_bin[4096];
+	char verb[] = "mission", grade[] = "grade", id[] = "tutorial";
+	char csv[] = "--csv", *text, err[1024], path[4200];
+	char *argv[] = { rbt_bin, verb, grade, id, dir, csv, NULL };
+	size_t len;
+
+	if (mkdtemp(dir) == NULL)
+		die("cannot make the class's folder");
+	if ((text = fileio_read(TRAINER, FILEIO_FOUND, FILEIO_MAX_BYTES, &len,
+	    err, sizeof err)) == NULL)
+		die(err);
+	for (int i = 0; i < CLASS; i++) {
+		FILE *f;
+		snprintf(path, sizeof path, "%s/student%02d.json", dir, i);
+		if ((f = fopen(path, "w")) == NULL || fwrite(text, 1, len, f) != len ||
+		    fclose(f) != 0)
+			die("cannot write the class's designs");
+	}
+	free(text);
+	snprintf(rbt_bin, sizeof rbt_bin, "%s", bin);
+	for (int i = 0; i < RUNS; i++)
+		run_s[i] = run_once(argv, &peak_kb);
+	qsort(run_s, RUNS, sizeof *run_s, compare_doubles);
+	printf("rbt mission grade tutorial, a class of %d designs as CSV: %.3g "
+	    "seconds (median of %d), %.3g milliseconds a design, peak memory "
+	    "%.2f MB\n", CLASS, run_s[RUNS / 2], RUNS, 1e3 * run_s[RUNS / 2] /
+	    CLASS, peak_kb / 1024.0);
+	for (int i = 0; i < CLASS; i++) {
+		snprintf(path, sizeof path, "%s/student%02d.json", dir, i);
+		remove(path);
+	}
+	rmdir(dir);
 }
 
 static void drop_line(void *user, enum session_line kind, const char *line)
@@ -325,8 +368,10 @@ int main(int argc, char **argv)
 		die(err);
 	/* The process first: a child's peak resident size counts its
 	 * parent's at the fork, which grows with the benchmarks below. */
-	if (argc > 1)
+	if (argc > 1) {
 		bench_process(argv[1], argc > 2 ? argv[2] : NULL);
+		bench_grade(argv[1]);
+	}
 	bench_load();
 	bench_analysis();
 	bench_edit();

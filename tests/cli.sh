@@ -202,6 +202,24 @@ check "mission check: a mission that runs a mission is refused" 1 "" "solution\[
 check "mission grade as JSON" 0 '"passed":' "" -- mission grade stubby-wing trainer --json
 check "mission grade of a missing mission" 1 "" "no mission 'nothing'" -- mission grade nothing trainer
 
+# A class graded in one call: a folder's designs in name order, one that
+# does not load a row with its error (and the status 1), a design name
+# that a spreadsheet would take for a formula quoted, as CSV and JSON.
+mkdir -p "$tmp/class"
+cp data/designs/trainer.json "$tmp/class/alice.json"
+printf '{"format": "rbt-design"' >"$tmp/class/bob.json"
+sed 's/"name": "Trainer"/"name": "=HYPERLINK(1)"/' data/designs/trainer.json >"$tmp/class/carol.json"
+check "mission grade: a folder as CSV, a header first" 1 '^file,login,design,mission,requirement,value,low,high,met,error,rbt_version,graded_at$' "" -- mission grade tutorial "$tmp/class" --csv
+check "mission grade: each requirement a row, SI numbers and bounds" 1 "^$tmp/class/alice.json,[^,]*,Trainer,tutorial,takeoff,325\.[0-9]*,,340,true,," "" -- mission grade tutorial "$tmp/class" --csv
+check "mission grade: a design that does not load is a row with its error" 1 "^$tmp/class/bob.json,[^,]*,,tutorial,,,,,false,\"$tmp/class/bob.json: line 1" "" -- mission grade tutorial "$tmp/class" --csv
+check "mission grade: a formula is quoted as text" 1 "^$tmp/class/carol.json,[^,]*,\"'=HYPERLINK(1)\",tutorial,stall," "" -- mission grade tutorial "$tmp/class" --csv
+check "mission grade: in JSON too, loaded false and its error" 1 '"loaded":	false' "" -- mission grade tutorial "$tmp/class" --json
+rm "$tmp/class/bob.json"
+check "mission grade: every design graded is status 0" 0 "carol.json" "" -- mission grade tutorial "$tmp/class"
+check "mission grade: --csv and --json together is bad usage" 2 "" "not both" -- mission grade tutorial "$tmp/class" --csv --json
+check "mission list --json lists the missions" 0 '"id":	"tutorial"' "" -- mission list --json
+check "mission check --json says each file's result" 0 '"start_fails":	3' "" -- mission check missions/01-stubby-wing.json --json
+
 # A lab-wide missions folder ($XDG_DATA_DIRS/rbt/missions) is read too.
 mkdir -p "$tmp/lab/rbt/missions"
 sed 's/"id": "stubby-wing"/"id": "lab-wing"/' missions/01-stubby-wing.json >"$tmp/lab/rbt/missions/lab.json"

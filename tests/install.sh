@@ -138,7 +138,7 @@ else
 fi
 run "$rbt" mission grade stubby-wing trainer >"$tmp/out" 2>"$tmp/err"
 rc=$?
-if [ "$rc" -eq 0 ] && grep -q 'passed  *no' "$tmp/out"; then
+if [ "$rc" -eq 0 ] && grep -q 'not passed: 0 of 3 met' "$tmp/out"; then
 	ok "the installed rbt mission grade: the starter fails, exit status 0"
 else
 	bad "the installed rbt mission grade: the starter fails, exit status 0" \

@@ -134,22 +134,36 @@ static bool find_named_design(struct session *s, const char *arg,
 	return named_file(starters, name, path, path_size);
 }
 
-bool cmd_load_design(struct session *s, const char *arg, struct design *d,
-    char *path, size_t path_size)
+bool cmd_design_path(struct session *s, const char *arg, char *path,
+    size_t path_size, enum fileio_origin *origin, char *err, size_t err_size)
 {
-	enum fileio_origin origin = FILEIO_TYPED;
-	char err[1024], names[512];
+	char names[512];
 	struct stat st;
 
+	*origin = FILEIO_TYPED;
 	snprintf(path, path_size, "%s", arg);
 	if ((strncmp(arg, "starter:", 8) == 0 || (lstat(arg, &st) != 0 &&
 	    errno == ENOENT && strchr(arg, '/') == NULL)) &&
-	    !find_named_design(s, arg, path, path_size, &origin)) {
+	    !find_named_design(s, arg, path, path_size, origin)) {
 		cmd_starter_names(s, names, sizeof names);
-		session_errorf(s, "%s: no such file, and no %sdesign of that "
+		snprintf(err, err_size, "%s: no such file, and no %sdesign of that "
 		    "name%s%s%s", arg, strncmp(arg, "starter:", 8) == 0 ?
 		    "starter " : "design of yours or starter ",
 		    names[0] ? " (the starters: " : "", names, names[0] ? ")" : "");
+		return false;
+	}
+	return true;
+}
+
+bool cmd_load_design(struct session *s, const char *arg, struct design *d,
+    char *path, size_t path_size)
+{
+	enum fileio_origin origin;
+	char err[1024];
+	struct stat st;
+
+	if (!cmd_design_path(s, arg, path, path_size, &origin, err, sizeof err)) {
+		session_errorf(s, "%s", err);
 		return false;
 	}
 	if (!design_load_from(path, origin, d, err, sizeof err)) {

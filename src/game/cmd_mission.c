@@ -200,7 +200,7 @@ static bool load_prepared(struct session *s, const char *path,
 
 /* A mission by id (from the folders) or by file path; NULL after saying
  * why. The caller frees it. */
-static struct mission *find_mission(struct session *s, const char *which)
+struct mission *cmd_mission_find(struct session *s, const char *which)
 {
 	struct mission *m = xcalloc(1, sizeof *m);
 	char *paths[MISSIONS_MAX], err[2048], refused[2048];
@@ -292,8 +292,14 @@ static enum qty qty_of(enum req_figure f)
 }
 
 /* "at most 25.0 m/s, at 1500 m, ISA +20 K" */
-static void bound_text(const struct report *r, const struct requirement *q,
-    char *buf, size_t size)
+void cmd_requirement_value(const struct report *r,
+    const struct requirement *q, double v, char *buf, size_t size)
+{
+	report_format(r, v, qty_of(q->figure), buf, size);
+}
+
+void cmd_requirement_bound(const struct report *r,
+    const struct requirement *q, char *buf, size_t size)
 {
 	char a[64], b[64];
 
@@ -349,7 +355,7 @@ static void say_near_miss(const struct report *r,
 
 /* Why requirement q's figure (res, not known) cannot be found for design
  * d, in words. */
-static void unknown_reason(const struct design *d,
+void cmd_requirement_unknown(const struct design *d,
     const struct clmax_table *t, const struct requirement *q,
     const struct req_result *res, char *buf, size_t size)
 {
@@ -415,7 +421,7 @@ static int report_requirements(struct session *s, struct report *r,
 	for (int i = 0; i < m->n_requirements; i++) {
 		const struct requirement *q = &m->requirements[i];
 		cJSON *o = cJSON_CreateObject();
-		bound_text(r, q, bound, sizeof bound);
+		cmd_requirement_bound(r, q, bound, sizeof bound);
 		if (res[i].known) {
 			report_format(r, res[i].value, qty_of(q->figure), value,
 			    sizeof value);
@@ -423,7 +429,7 @@ static int report_requirements(struct session *s, struct report *r,
 				say_near_miss(r, q, res[i].value, value, sizeof value);
 		} else {
 			snprintf(value, sizeof value, "cannot be found");
-			unknown_reason(d, t, q, &res[i], why, sizeof why);
+			cmd_requirement_unknown(d, t, q, &res[i], why, sizeof why);
 		}
 		snprintf(line, sizeof line, "%s %s%s%s%s, needs %s: %s (%s)",
 		    mission_figure_label(q->figure), value, res[i].known ? "" :
@@ -587,10 +593,12 @@ static enum cmd_status verb_list(struct session *s)
 	static char ids[MISSIONS_MAX][DESIGN_ID_SIZE];
 	int seen[MISSIONS_MAX];
 	bool ok;
+	cJSON *list = cJSON_CreateArray();
 
 	load_progress(&p, &ok, err, sizeof err);
 	for (int i = 0; i < n; i++) {
 		const struct mission_progress *e;
+		cJSON *o;
 		int same = -1;
 		if (!load_mission(s, paths[i], FILEIO_FOUND, m, err, sizeof err)) {
 			report_warning(r, "%s", err);
@@ -613,10 +621,20 @@ static enum cmd_status verb_list(struct session *s)
 		snprintf(line, sizeof line, "%s%s", m->title, e == NULL ? "" :
 		    e->passed ? " (passed)" : " (tried)");
 		report_note(r, m->id, line);
+		o = cJSON_CreateObject();
+		cJSON_AddStringToObject(o, "id", m->id);
+		cJSON_AddStringToObject(o, "title", m->title);
+		cJSON_AddStringToObject(o, "goal", m->goal);
+		cJSON_AddStringToObject(o, "file", paths[i]);
+		cJSON_AddNumberToObject(o, "requirements", m->n_requirements);
+		cJSON_AddStringToObject(o, "state", e == NULL ? "not tried" :
+		    e->passed ? "passed" : "tried");
+		cJSON_AddItemToArray(list, o);
 		good++;
 	}
 	if (good == 0)
 		report_warning(r, "no missions found");
+	report_json(r, "missions", list);
 	free_paths(paths, n);
 	free(m);
 	return report_end(r);
@@ -667,7 +685,7 @@ static void say_mission_conditions(struct session *s, const struct mission *m)
 static enum cmd_status verb_start(struct session *s, const char *which,
     bool open_start)
 {
-	struct mission *m = find_mission(s, which);
+	struct mission *m = cmd_mission_find(s, which);
 
 	if (m == NULL)
 		return CMD_ERROR;
@@ -877,6 +895,8 @@ static enum cmd_status verb_check(struct session *s, int argc, char **argv)
 	static struct req_result res[MISSION_REQUIREMENTS_MAX];
 	const char *note;
 	const struct clmax_table *t = session_clmax(s, &note);
+	struct report *r = NULL;
+	cJSON *list = NULL;
 	char why[512];
 	int bad = 0;
 
@@ -890,71 +910,71 @@ static enum cmd_status verb_check(struct session *s, int argc, char **argv)
 		    "be checked: %s", note);
 		return CMD_ERROR;
 	}
+	if (session_json(s)) {
+		r = report_begin(s, NULL);
+		list = cJSON_CreateArray();
+	}
 	for (int i = 0; i < argc; i++) {
-		struct mission *m = find_mission(s, argv[i]);
-		int met;
+		struct mission *m = cmd_mission_find(s, argv[i]);
+		cJSON *o = cJSON_CreateObject();
+		int met = 0;
+		cJSON_AddStringToObject(o, "file", argv[i]);
+		why[0] = '\0';
 		if (m == NULL) {
-			bad++;
-			continue;
-		}
-		met = mission_judge(m, &m->start, t, res);
-		if (met == m->n_requirements) {
-			session_errorf(s, "%s: its start design already passes every "
-			    "requirement: nothing to fix", argv[i]);
-			bad++;
+			snprintf(why, sizeof why, "it does not load (its error line "
+			    "says why)");
+		} else if ((met = mission_judge(m, &m->start, t, res)) ==
+		    m->n_requirements) {
+			snprintf(why, sizeof why, "its start design already passes "
+			    "every requirement: nothing to fix");
 		} else if (m->n_solution == 0) {
-			session_errorf(s, "%s: no solution to show it can be passed",
-			    argv[i]);
-			bad++;
+			snprintf(why, sizeof why, "no solution to show it can be "
+			    "passed");
 		} else if (!solution_passes(s, m, why, sizeof why)) {
-			session_errorf(s, "%s: %s", argv[i], why);
-			bad++;
+			/* why says it */
 		} else {
-			session_printf(s, "%s (%s): the start fails %d of %d "
-			    "requirement%s; the solution, %d command%s, passes %s.",
-			    argv[i], m->id, m->n_requirements - met, m->n_requirements,
-			    m->n_requirements == 1 ? "" : "s", m->n_solution,
-			    m->n_solution == 1 ? "" : "s",
-			    m->n_requirements == 1 ? "it" : "them all");
+			why[0] = '\0';
+			if (r == NULL)
+				session_printf(s, "%s (%s): the start fails %d of %d "
+				    "requirement%s; the solution, %d command%s, passes %s.",
+				    argv[i], m->id, m->n_requirements - met,
+				    m->n_requirements, m->n_requirements == 1 ? "" : "s",
+				    m->n_solution, m->n_solution == 1 ? "" : "s",
+				    m->n_requirements == 1 ? "it" : "them all");
 		}
+		if (why[0] != '\0') {
+			bad++;
+			if (m != NULL && r == NULL)
+				session_errorf(s, "%s: %s", argv[i], why);
+		}
+		if (m != NULL) {
+			cJSON_AddStringToObject(o, "id", m->id);
+			cJSON_AddNumberToObject(o, "requirements", m->n_requirements);
+			cJSON_AddNumberToObject(o, "start_fails",
+			    m->n_requirements - met);
+			cJSON_AddNumberToObject(o, "solution_commands", m->n_solution);
+		}
+		cJSON_AddBoolToObject(o, "ok", why[0] == '\0');
+		if (why[0] != '\0')
+			cJSON_AddStringToObject(o, "error", why);
+		if (list != NULL)
+			cJSON_AddItemToArray(list, o);
+		else
+			cJSON_Delete(o);
 		free(m);
+	}
+	if (r != NULL) {
+		report_json(r, "missions", list);
+		report_end(r);
 	}
 	return bad == 0 ? CMD_OK : CMD_ERROR;
-}
-
-static enum cmd_status verb_grade(struct session *s, const char *which,
-    const char *design_arg)
-{
-	struct mission *m = find_mission(s, which);
-	static struct design d;
-	struct report *r;
-	char path[4096], why[512], title[DESIGN_NAME_SIZE * 2 + 32];
-	int met;
-	bool fair;
-
-	if (m == NULL)
-		return CMD_ERROR;
-	if (!cmd_load_design(s, design_arg, &d, path, sizeof path)) {
-		free(m);
-		return CMD_ERROR;
-	}
-	snprintf(title, sizeof title, "%s, graded on %s:", m->title, d.name);
-	r = report_begin(s, title);
-	report_string(r, "mission", "mission", m->id);
-	report_string(r, "design", "design", path);
-	met = report_requirements(s, r, m, &d);
-	report_value(r, "met", "requirements met", met, Q_NUMBER);
-	report_value(r, "of", "of", m->n_requirements, Q_NUMBER);
-	fair = report_fairness(r, m, &d, why, sizeof why);
-	report_bool(r, "passed", "passed", fair && met == m->n_requirements);
-	free(m);
-	return report_end(r);
 }
 
 static enum cmd_status verb_progress(struct session *s)
 {
 	static struct progress p;
 	struct report *r;
+	cJSON *list;
 	char err[4400], line[128];
 	bool ok;
 
@@ -964,16 +984,24 @@ static enum cmd_status verb_progress(struct session *s)
 		return CMD_ERROR;
 	}
 	r = report_begin(s, "Your progress:");
+	list = cJSON_CreateArray();
 	if (p.n == 0)
 		report_note(r, "so far", "nothing submitted yet");
 	for (int i = 0; i < p.n; i++) {
+		cJSON *o = cJSON_CreateObject();
 		snprintf(line, sizeof line, "%s, %d submission%s, at best %d "
 		    "requirement%s met", p.missions[i].passed ? "passed" :
 		    "not passed yet", p.missions[i].submits,
 		    p.missions[i].submits == 1 ? "" : "s", p.missions[i].best_met,
 		    p.missions[i].best_met == 1 ? "" : "s");
 		report_note(r, p.missions[i].id, line);
+		cJSON_AddStringToObject(o, "id", p.missions[i].id);
+		cJSON_AddBoolToObject(o, "passed", p.missions[i].passed);
+		cJSON_AddNumberToObject(o, "submissions", p.missions[i].submits);
+		cJSON_AddNumberToObject(o, "best_met", p.missions[i].best_met);
+		cJSON_AddItemToArray(list, o);
 	}
+	report_json(r, "missions", list);
 	return report_end(r);
 }
 
@@ -1038,11 +1066,11 @@ enum cmd_status cmd_mission(struct session *s, const struct cmd_call *c)
 		return verb_retry(s);
 	if (strcmp(verb, "check") == 0)
 		return verb_check(s, c->argc - 2, c->argv + 2);
-	if (strcmp(verb, "grade") == 0 && c->argc == 4)
-		return verb_grade(s, c->argv[2], c->argv[3]);
+	if (strcmp(verb, "grade") == 0 && c->argc >= 4)
+		return cmd_mission_grade(s, c, c->argv[2], c->argc - 3, c->argv + 3);
 	session_errorf(s, "mission takes list, start ID, resume ID, briefing, "
 	    "requirements, changes, hint, submit, retry, progress, check FILE..., or "
-	    "grade MISSION DESIGN; got "
+	    "grade MISSION FILE...; got "
 	    "'%s'%s", verb, strcmp(verb, "start") == 0 ||
 	    strcmp(verb, "grade") == 0 ? " with the wrong arguments" : "");
 	return CMD_USAGE;

@@ -87,6 +87,14 @@ static const struct cmd_option analyze_options[] = {
 	{ NULL, NULL, false, 0, 0, NULL, NULL },
 };
 
+static const struct cmd_option mission_options[] = {
+	{ "csv", NULL, false, 0, 0, "", "for 'mission grade': RFC 4180 CSV, a "
+	  "header row, then one row per design and requirement (file, login, "
+	  "design, mission, requirement, value in SI, low, high, met, error, "
+	  "rbt version, time)" },
+	{ NULL, NULL, false, 0, 0, NULL, NULL },
+};
+
 static const struct cmd_option simulate_options[] = {
 	{ "throttle", "P", false, 0.0, 100.0, "%",
 	  "throttle for the climb, percent (default 100)" },
@@ -282,15 +290,19 @@ static const struct cmd_entry table[] = {
 	  0, 0, cmd_redo, NULL, CMD_ARG_NONE, CMD_ARG_NONE,
 	  "designing" },
 	{ "mission", "list|start ID|resume ID|briefing|requirements|changes|"
-	  "hint|submit|retry|progress|check FILE...|grade MISSION DESIGN",
+	  "hint|submit|retry|progress|check FILE...|grade MISSION FILE...",
 	  "play, check and grade missions",
 	  "The missions: list them, start one (its flawed design opens), hear "
 	  "the briefing, see each requirement's state and what you may change "
 	  "(with the budget, if any), get T.B.D.'s hint, "
 	  "submit (your progress and design are kept), start over, or resume "
 	  "with your last design. For teachers: check that mission files can "
-	  "be failed and passed, and grade a student's design.",
-	  1, 12, cmd_mission, NULL, CMD_ARG_NONE, CMD_ARG_NONE, "missions" },
+	  "be failed and passed, and grade a class: 'grade MISSION' with design "
+	  "files or folders of them (each folder's .json files in name order), "
+	  "each design a row even when it does not load, as text, --json or "
+	  "--csv; the status is 1 when a design could not be graded.",
+	  1, CMD_ARGS_MAX - 1, cmd_mission, mission_options, CMD_ARG_NONE,
+	  CMD_ARG_NONE, "missions" },
 	{ "figures", "[GROUP]",
 	  "the open design's figures",
 	  "Every performance figure of the open design, or one group: mass, "

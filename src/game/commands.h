@@ -8,12 +8,17 @@
 #include <stdbool.h>
 
 #include "command.h"
+#include "../model/fileio.h"
 
 struct airplane_def;
 struct design;
 struct mission;
 struct perf_conditions;
 struct cJSON;
+struct clmax_table;
+struct report;
+struct req_result;
+struct requirement;
 
 #include "../version.h"
 
@@ -86,6 +91,24 @@ struct cJSON *cmd_conditions_json(const struct perf_conditions *pc);
  * requirements are judged at (the game's when they state none). */
 void cmd_conditions_from_mission(struct session *s, const struct mission *m);
 
+/* cmd_mission.c: a mission by id or path, loaded and prepared (said why
+ * not: NULL; free() it); a requirement's bound in words ("at most 340 m,
+ * from a field at 1600 m, ISA +20 K"); why its figure (res, not known)
+ * cannot be found for d. */
+struct mission *cmd_mission_find(struct session *s, const char *which);
+void cmd_requirement_bound(const struct report *r,
+    const struct requirement *q, char *buf, size_t size);
+/* A value of q's figure as the report writes it ("27.4 m/s"). */
+void cmd_requirement_value(const struct report *r,
+    const struct requirement *q, double v, char *buf, size_t size);
+void cmd_requirement_unknown(const struct design *d,
+    const struct clmax_table *t, const struct requirement *q,
+    const struct req_result *res, char *buf, size_t size);
+
+/* cmd_grade.c: `mission grade MISSION FILE|FOLDER...` (c for --csv). */
+enum cmd_status cmd_mission_grade(struct session *s, const struct cmd_call *c,
+    const char *which, int n, char **args);
+
 /* Whether the player's progress has the tutorial passed. */
 bool cmd_tutorial_passed(void);
 
@@ -144,6 +167,12 @@ bool cmd_conditions_airplane(struct session *s, const struct design *d,
 /* "1157.0 kg (its maximum takeoff mass)", "(as loaded)", for a header. */
 void cmd_mass_words(struct session *s, const struct design *d,
     const struct airplane_def *a, double mass_kg, char *buf, size_t size);
+
+/* The file a design argument names: the path itself, or one of the
+ * player's or a starter design by its name, and how to open it; false with
+ * why in err (no such file nor name). */
+bool cmd_design_path(struct session *s, const char *arg, char *path,
+    size_t path_size, enum fileio_origin *origin, char *err, size_t err_size);
 
 /* Loads a design from a path, or one of the player's or a starter design by
  * its name; path gets the file read. On failure says why (and notes a file

@@ -223,14 +223,15 @@ void session_emit(struct session *s, enum session_event_kind kind,
 /* Every line said goes out through here: shown by the one rule for text
  * from outside (sanitize.h), since a line may quote a file or what was
  * typed; JSON is UTF-8 whatever the terminal's locale. */
-static void emit_line(struct session *s, enum session_line kind,
-    const char *line)
+/* A line to the face; data (a CSV row) is never passed through speech. */
+static void emit(struct session *s, enum session_line kind, const char *line,
+    bool data)
 {
 	bool json = s->json && kind == SESSION_LINE_RESULT;
 	char *shown = sanitize_dup(line, json ? SANITIZE_TABS :
 	    s->charset_utf8 ? 0 : SANITIZE_ASCII);
 
-	if (s->speech && !json) {
+	if (s->speech && !json && !data) {
 		/* Whatever wrote the line, a screen reader hears no symbol. */
 		char *said = spoken_dup(shown);
 		free(shown);
@@ -239,6 +240,18 @@ static void emit_line(struct session *s, enum session_line kind,
 	remember(s, shown);
 	s->output(s->output_user, kind, shown);
 	free(shown);
+}
+
+static void emit_line(struct session *s, enum session_line kind,
+    const char *line)
+{
+	emit(s, kind, line, false);
+}
+
+void session_put_data(struct session *s, const char *line)
+{
+	if (s->output != NULL)
+		emit(s, SESSION_LINE_RESULT, line, true);
 }
 
 static void send_lines(struct session *s, enum session_line kind,

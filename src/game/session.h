@@ -84,6 +84,10 @@ void session_errorf(struct session *s, const char *fmt, ...)
 /* Sends text as result lines, split at its newlines, of any length. */
 void session_puts(struct session *s, const char *text);
 
+/* One line of data (a CSV row) as it is: never put into words for
+ * speech. */
+void session_put_data(struct session *s, const char *line);
+
 /* What went wrong before a face was there to say it (a settings file that
  * did not load, a missing data directory): noted (copied) at the start,
  * then said as error lines, once, by session_say_notes() when the face's
