@@ -217,6 +217,35 @@ check "mission grade: in JSON too, loaded false and its error" 1 '"loaded":	fals
 rm "$tmp/class/bob.json"
 check "mission grade: every design graded is status 0" 0 "carol.json" "" -- mission grade tutorial "$tmp/class"
 check "mission grade: --csv and --json together is bad usage" 2 "" "not both" -- mission grade tutorial "$tmp/class" --csv --json
+# A class's drop folder: made by the teacher (students add, none lists),
+# a hand-in a new file under its own name, a folder others could change
+# refused, and the report grading the copies again, a hand-in that claims
+# another login flagged.
+drop="$tmp/drop"
+check "mission handin --setup makes the drop folder" 0 "is the class's drop folder (mode 1733)" "" -- mission handin --setup "$drop"
+if [ "$(stat -c %a "$drop")" = 1733 ]; then ok "the drop folder is mode 1733"; else bad "the drop folder is mode 1733" "$(stat -c %a "$drop")"; fi
+printf 'mission start tutorial\nset wing span_m 3 --panel 2\nmission handin %s\n' "$drop" |
+    "$bin" --text >"$tmp/out" 2>&1
+handed=$(ls "$drop" 2>/dev/null | head -1)
+case $handed in
+*-tutorial-*T*Z-[0-9a-f]*.json) ok "mission handin writes LOGIN-MISSION-UTC-RANDOM.json" ;;
+*) bad "mission handin writes LOGIN-MISSION-UTC-RANDOM.json" "$(cat "$tmp/out")" ;;
+esac
+mkdir -p "$tmp/open-drop" && chmod 777 "$tmp/open-drop"
+printf 'mission start tutorial\nmission handin %s\n' "$tmp/open-drop" | "$bin" --text >"$tmp/out" 2>&1
+if grep -q "no sticky bit" "$tmp/out" && [ -z "$(ls "$tmp/open-drop")" ]; then
+	ok "a drop folder others can change is refused"
+else
+	bad "a drop folder others can change is refused" "$(cat "$tmp/out")"
+fi
+ln -s "$drop" "$tmp/drop-link"
+printf 'mission start tutorial\nmission handin %s\n' "$tmp/drop-link" | "$bin" --text >"$tmp/out" 2>&1
+if grep -q "a link: give the folder itself" "$tmp/out"; then ok "a link to a drop folder is refused"; else bad "a link to a drop folder is refused" "$(cat "$tmp/out")"; fi
+sed 's/"login":[^,]*,/"login": "mallory",/' "$drop/$handed" >"$drop/mallory-tutorial-x.json"
+check "mission report grades the class again" 0 "passed, 2 attempts, FLAGGED" "" -- mission report "$drop"
+check "mission report --csv: a row per login, a column per mission" 0 '^login,tutorial$' "" -- mission report "$drop" --csv
+check "mission grade takes a hand-in, graded from its design" 0 ",tutorial,stall,27\.[0-9]*,,28,true," "" -- mission grade tutorial "$drop/$handed" --csv
+
 check "mission list --json lists the missions" 0 '"id":	"tutorial"' "" -- mission list --json
 check "mission check --json says each file's result" 0 '"start_fails":	3' "" -- mission check missions/01-stubby-wing.json --json
 

@@ -1,10 +1,14 @@
 /*
- * `mission grade MISSION FILE|FOLDER...`: a class's designs graded against
+ * `mission grade MISSION FILE...`: a class's designs graded against
  * one mission in one call, in the order given (a folder's .json files in
  * name order), as text, one JSON document (numbers as numbers) or CSV
  * (RFC 4180, one row per design and requirement). A design that does not
  * load is a row with its error, never a missing row; the status is 0 when
  * every design was graded, passed or not, 1 when one could not be.
+ *
+ * `mission handin FOLDER` (and the teacher's `--setup`): the open mission
+ * design and its record, written as a new file in a class's drop folder
+ * (src/model/handin.h), graded the same way.
  */
 #include <dirent.h>
 #include <math.h>
@@ -14,14 +18,19 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <cjson/cJSON.h>
 
 #include "../mission/mission.h"
 #include "../mission/require.h"
 #include "../model/design_file.h"
+#include "../model/fileio.h"
+#include "../model/handin.h"
+#include "../model/userdir.h"
 #include "../model/xalloc.h"
 #include "commands.h"
+#include "flightrun.h"
 #include "report.h"
 
 #define GRADE_FILES_MAX 2000   /* designs in one call: a large class's */
@@ -99,7 +108,63 @@ struct graded {
 	int met;
 	bool fair;
 	char unfair[512];
+	/* From a hand-in: what it says of itself, to set beside the file's
+	 * owner and this rbt. */
+	bool handin;
+	char stated_login[64], version[32], mission[DESIGN_ID_SIZE];
 };
+
+static void judge(const struct mission *m, const struct clmax_table *t,
+    struct graded *g);
+
+/* A design file, or a hand-in (`mission handin`'s file), whose design is
+ * graded from the design it holds: the grade stored beside it is never
+ * trusted. Its stated login and rbt version into g. */
+static bool load_design_or_handin(const char *path, enum fileio_origin origin,
+    struct graded *g)
+{
+	size_t len;
+	char *text = fileio_read(path, origin, FILEIO_MAX_BYTES, &len, g->error,
+	    sizeof g->error), *design;
+	cJSON *root;
+	const cJSON *format, *inner, *v;
+	bool ok;
+
+	if (text == NULL)
+		return false;
+	root = cJSON_ParseWithLength(text, len);
+	format = cJSON_GetObjectItemCaseSensitive(root, "format");
+	if (!cJSON_IsString(format) || strcmp(format->valuestring,
+	    "rbt-handin") != 0) {
+		cJSON_Delete(root);
+		ok = design_parse(path, text, len, &g->d, g->error, sizeof g->error);
+		free(text);
+		return ok;
+	}
+	free(text);
+	g->handin = true;
+	if (cJSON_IsString(v = cJSON_GetObjectItemCaseSensitive(root, "login")))
+		snprintf(g->stated_login, sizeof g->stated_login, "%s",
+		    v->valuestring);
+	if (cJSON_IsString(v = cJSON_GetObjectItemCaseSensitive(root,
+	    "rbt_version")))
+		snprintf(g->version, sizeof g->version, "%s", v->valuestring);
+	if (cJSON_IsString(v = cJSON_GetObjectItemCaseSensitive(root,
+	    "mission")))
+		snprintf(g->mission, sizeof g->mission, "%s", v->valuestring);
+	inner = cJSON_GetObjectItemCaseSensitive(root, "design");
+	if (!cJSON_IsObject(inner) || (design = cJSON_Print(inner)) == NULL) {
+		cJSON_Delete(root);
+		snprintf(g->error, sizeof g->error, "%.900s: design: a hand-in without "
+		    "its design", path);
+		return false;
+	}
+	cJSON_Delete(root);
+	ok = design_parse(path, design, strlen(design), &g->d, g->error,
+	    sizeof g->error);
+	free(design);
+	return ok;
+}
 
 static void grade_one(struct session *s, const struct mission *m,
     const struct clmax_table *t, const char *path, bool from_folder,
@@ -115,11 +180,17 @@ static void grade_one(struct session *s, const struct mission *m,
 	g->loaded = from_folder || cmd_design_path(s, path, file, sizeof file,
 	    &origin, g->error, sizeof g->error);
 	if (g->loaded)
-		g->loaded = design_load_from(file, origin, &g->d, g->error,
-		    sizeof g->error);
+		g->loaded = load_design_or_handin(file, origin, g);
 	owner_login(file, g->login, sizeof g->login);
-	if (!g->loaded)
-		return;
+	if (g->loaded)
+		judge(m, t, g);
+}
+
+/* g's design judged against m: each requirement, and the allowed
+ * changes. */
+static void judge(const struct mission *m, const struct clmax_table *t,
+    struct graded *g)
+{
 	g->error[0] = '\0';
 	g->met = mission_judge(m, &g->d, t, g->res);
 	for (int i = 0; i < m->n_requirements; i++)
@@ -410,4 +481,419 @@ enum cmd_status cmd_mission_grade(struct session *s, const struct cmd_call *c,
 		free(files.path[i]);
 	free(m);
 	return failed > 0 ? CMD_ERROR : CMD_OK;
+}
+
+/* --- Hand-in --------------------------------------------------------------- */
+
+/* The flight's record for the hand-in, or NULL when none of this mission's
+ * design was flown: how it ended, and each flown requirement's verdict. */
+static cJSON *flight_record(struct session *s, const struct mission *m)
+{
+	const struct flight_run *r = session_flight(s);
+	cJSON *o, *list;
+	char why[300];
+
+	if (r == NULL)
+		return NULL;
+	o = cJSON_CreateObject();
+	cJSON_AddStringToObject(o, "design", r->design.name);
+	cJSON_AddStringToObject(o, "ended", flightrun_ending(r, why, sizeof why));
+	cJSON_AddNumberToObject(o, "time_s", r->sim.s.t_s);
+	cJSON_AddItemToObject(o, "liftoff_distance_m", number_or_null(
+	    r->liftoff_seen ? r->liftoff_x_m : NAN));
+	cJSON_AddNumberToObject(o, "max_height_m", r->max_altitude_m -
+	    r->sim.field_elevation_m);
+	cJSON_AddNumberToObject(o, "field_elevation_m", r->sim.field_elevation_m);
+	cJSON_AddNumberToObject(o, "isa_offset_k", r->sim.isa_offset_k);
+	cJSON_AddNumberToObject(o, "wind_m_s", r->sim.wind_mps);
+	list = cJSON_AddArrayToObject(o, "requirements");
+	for (int i = 0; i < m->n_requirements; i++) {
+		const struct requirement *q = &m->requirements[i];
+		enum flown_verdict k;
+		cJSON *v;
+		double value;
+		if (!mission_in_flight(q->figure))
+			continue;
+		k = flightrun_requirement(r, q, &value, why, sizeof why);
+		v = cJSON_CreateObject();
+		cJSON_AddStringToObject(v, "id", q->id);
+		cJSON_AddStringToObject(v, "verdict", k == FLOWN_MET ? "met" :
+		    k == FLOWN_FAILED ? "failed" : k == FLOWN_ELSEWHERE ?
+		    "not at its conditions" : "not decided");
+		cJSON_AddItemToObject(v, "value", number_or_null(value));
+		cJSON_AddItemToArray(list, v);
+	}
+	return o;
+}
+
+/* The hand-in's document: who, when, the mission, the design as saved,
+ * its grade as `mission grade --json` gives it, and the flight. */
+static char *handin_text(struct session *s, const struct mission *m,
+    const struct graded *g, const char *stamp)
+{
+	cJSON *root = cJSON_CreateObject(), *flight;
+	char login[64], *design = design_to_text(&g->d), *text;
+
+	handin_login(login, sizeof login);
+	cJSON_AddStringToObject(root, "format", "rbt-handin");
+	cJSON_AddNumberToObject(root, "version", 1);
+	cJSON_AddStringToObject(root, "rbt_version", RBT_VERSION);
+	cJSON_AddStringToObject(root, "handed_in_at", stamp);
+	cJSON_AddStringToObject(root, "login", login);
+	cJSON_AddNumberToObject(root, "uid", (double)getuid());
+	cJSON_AddStringToObject(root, "mission", m->id);
+	cJSON_AddStringToObject(root, "mission_title", m->title);
+	cJSON_AddItemToObject(root, "design", design != NULL ?
+	    cJSON_Parse(design) : cJSON_CreateNull());
+	cJSON_AddItemToObject(root, "grade", grade_json(m, g));
+	flight = flight_record(s, m);
+	cJSON_AddItemToObject(root, "flight", flight != NULL ? flight :
+	    cJSON_CreateNull());
+	free(design);
+	text = cJSON_Print(root);
+	cJSON_Delete(root);
+	return text;
+}
+
+enum cmd_status cmd_mission_handin(struct session *s, const struct cmd_call *c,
+    const char *dir)
+{
+	static struct graded g;
+	const struct mission *m = session_mission(s);
+	const struct design *d = session_design(s);
+	const struct clmax_table *t;
+	const char *note;
+	char err[4200], name[512], stamp[32], *text;
+	time_t now = time(NULL);
+	struct tm tm;
+	bool ok;
+
+	if (cmd_given(c, "setup")) {
+		if (!handin_setup(dir, cmd_text(c, "group"), err, sizeof err)) {
+			session_errorf(s, "%s", err);
+			return CMD_ERROR;
+		}
+		session_printf(s, "%s is the class's drop folder (mode %s): students "
+		    "hand in with 'mission handin %s', and can neither list it nor "
+		    "change what another wrote. Your home must let them through to "
+		    "it (chmod 711 ~). 'mission report %s' grades what is there.",
+		    dir, cmd_given(c, "group") ? "3730" : "1733", dir, dir);
+		return CMD_OK;
+	}
+	if (m == NULL || d == NULL) {
+		session_errorf(s, "no mission is on: 'mission start ID', fix it, "
+		    "then hand it in");
+		return CMD_ERROR;
+	}
+	if ((t = session_clmax(s, &note)) == NULL) {
+		session_errorf(s, "the section table is missing, so it cannot be "
+		    "graded: %s", note);
+		return CMD_ERROR;
+	}
+	memset(&g, 0, sizeof g);
+	g.d = *d;
+	g.loaded = true;
+	g.path = "(handed in)";
+	handin_login(g.login, sizeof g.login);
+	judge(m, t, &g);
+	gmtime_r(&now, &tm);
+	strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", &tm);
+	if ((text = handin_text(s, m, &g, stamp)) == NULL) {
+		session_errorf(s, "the hand-in could not be written out");
+		return CMD_ERROR;
+	}
+	ok = handin_write(dir, m->id, text, strlen(text), name, sizeof name, err,
+	    sizeof err);
+	free(text);
+	if (!ok) {
+		session_errorf(s, "not handed in: %s", err);
+		return CMD_ERROR;
+	}
+	session_printf(s, "Handed in to %s as %s: %d of %d requirements met%s "
+	    "(the teacher grades it again from the design).", dir, name, g.met,
+	    m->n_requirements, g.fair ? "" : ", outside the allowed changes");
+	return CMD_OK;
+}
+
+/* --- The class report ------------------------------------------------------ */
+
+#define REPORT_MISSIONS_MAX 64
+#define REPORT_STUDENTS_MAX 500
+
+/* One student's results on one mission, over their hand-ins. */
+struct attempt_sum {
+	int attempts;
+	bool passed;
+	int best_met;
+	double best[MISSION_REQUIREMENTS_MAX];   /* each requirement's best */
+	bool flagged;           /* a hand-in whose stated login or rbt
+	                         * version is not what it should be */
+};
+
+struct class_report {
+	int n_missions, n_students;
+	struct mission *missions[REPORT_MISSIONS_MAX];
+	char students[REPORT_STUDENTS_MAX][64];
+	struct attempt_sum sums[REPORT_STUDENTS_MAX][REPORT_MISSIONS_MAX];
+	int files, refused;
+};
+
+/* Copies the hand-in at path into the teacher's own folder copies (once:
+ * a student who rewrites the file later does not change what was kept);
+ * the copy's path into copy. */
+static bool keep_copy(const char *path, const char *copies, char *copy,
+    size_t size, char *err, size_t err_size)
+{
+	const char *base = strrchr(path, '/');
+	struct stat st;
+	size_t len;
+	char *text;
+	bool ok;
+
+	snprintf(copy, size, "%s/%s", copies, base != NULL ? base + 1 : path);
+	if (lstat(copy, &st) == 0)
+		return true;
+	if ((text = fileio_read(path, FILEIO_FOUND, FILEIO_MAX_BYTES, &len, err,
+	    err_size)) == NULL)
+		return false;
+	ok = fileio_write_atomic(copy, text, len, FILEIO_PRIVATE, err, err_size);
+	free(text);
+	return ok;
+}
+
+static int student_index(struct class_report *c, const char *login)
+{
+	for (int i = 0; i < c->n_students; i++)
+		if (strcmp(c->students[i], login) == 0)
+			return i;
+	if (c->n_students >= REPORT_STUDENTS_MAX)
+		return -1;
+	snprintf(c->students[c->n_students], sizeof c->students[0], "%s", login);
+	for (int k = 0; k < REPORT_MISSIONS_MAX; k++)
+		for (int q = 0; q < MISSION_REQUIREMENTS_MAX; q++)
+			c->sums[c->n_students][k].best[q] = NAN;
+	return c->n_students++;
+}
+
+static int mission_index(struct session *s, struct class_report *c,
+    const char *id)
+{
+	for (int i = 0; i < c->n_missions; i++)
+		if (strcmp(c->missions[i]->id, id) == 0)
+			return i;
+	if (c->n_missions >= REPORT_MISSIONS_MAX ||
+	    (c->missions[c->n_missions] = cmd_mission_find(s, id)) == NULL)
+		return -1;
+	return c->n_missions++;
+}
+
+/* The better of two values for requirement q: the lower for an at_most,
+ * the higher for an at_least, the nearer the middle for a between. */
+static double better(const struct requirement *q, double a, double b)
+{
+	if (!isfinite(a))
+		return b;
+	if (!isfinite(b))
+		return a;
+	if (q->compare == REQ_AT_MOST)
+		return fmin(a, b);
+	if (q->compare == REQ_AT_LEAST)
+		return fmax(a, b);
+	return fabs(a - 0.5 * (q->value + q->value2)) <=
+	    fabs(b - 0.5 * (q->value + q->value2)) ? a : b;
+}
+
+static void add_attempt(struct class_report *c, int st, int mi,
+    const struct graded *g)
+{
+	const struct mission *m = c->missions[mi];
+	struct attempt_sum *a = &c->sums[st][mi];
+
+	a->attempts++;
+	a->passed |= passed(m, g);
+	a->flagged |= strcmp(g->stated_login, c->students[st]) != 0 ||
+	    strcmp(g->version, RBT_VERSION) != 0;
+	if (g->met > a->best_met)
+		a->best_met = g->met;
+	for (int q = 0; q < m->n_requirements; q++)
+		if (g->res[q].known)
+			a->best[q] = better(&m->requirements[q], a->best[q],
+			    g->res[q].value);
+}
+
+static const char *sum_words(const struct mission *m,
+    const struct attempt_sum *a, char *buf, size_t size)
+{
+	if (a->attempts == 0)
+		snprintf(buf, size, "none");
+	else
+		snprintf(buf, size, "%s, %d attempt%s%s", a->passed ? "passed" :
+		    "not passed", a->attempts, a->attempts == 1 ? "" : "s",
+		    a->flagged ? ", FLAGGED" : "");
+	(void)m;
+	return buf;
+}
+
+static void report_class_csv(struct session *s, const struct class_report *c)
+{
+	char row[8192] = "", words[128];
+
+	csv_text(row, sizeof row, "login");
+	for (int k = 0; k < c->n_missions; k++) {
+		csv_comma(row, sizeof row);
+		csv_text(row, sizeof row, c->missions[k]->id);
+	}
+	session_put_data(s, row);
+	for (int i = 0; i < c->n_students; i++) {
+		row[0] = '\0';
+		csv_text(row, sizeof row, c->students[i]);
+		for (int k = 0; k < c->n_missions; k++) {
+			csv_comma(row, sizeof row);
+			csv_text(row, sizeof row, sum_words(c->missions[k],
+			    &c->sums[i][k], words, sizeof words));
+		}
+		session_put_data(s, row);
+	}
+}
+
+static cJSON *class_json(const struct class_report *c)
+{
+	cJSON *list = cJSON_CreateArray();
+
+	for (int i = 0; i < c->n_students; i++) {
+		cJSON *st = cJSON_CreateObject(), *ms;
+		cJSON_AddStringToObject(st, "login", c->students[i]);
+		ms = cJSON_AddArrayToObject(st, "missions");
+		for (int k = 0; k < c->n_missions; k++) {
+			const struct mission *m = c->missions[k];
+			const struct attempt_sum *a = &c->sums[i][k];
+			cJSON *o, *best;
+			if (a->attempts == 0)
+				continue;
+			o = cJSON_CreateObject();
+			cJSON_AddStringToObject(o, "mission", m->id);
+			cJSON_AddNumberToObject(o, "attempts", a->attempts);
+			cJSON_AddBoolToObject(o, "passed", a->passed);
+			cJSON_AddNumberToObject(o, "best_met", a->best_met);
+			cJSON_AddBoolToObject(o, "flagged", a->flagged);
+			best = cJSON_AddObjectToObject(o, "best");
+			for (int q = 0; q < m->n_requirements; q++)
+				cJSON_AddItemToObject(best, m->requirements[q].id,
+				    number_or_null(a->best[q]));
+			cJSON_AddItemToArray(ms, o);
+		}
+		cJSON_AddItemToArray(list, st);
+	}
+	return list;
+}
+
+static void report_class_text(struct report *r, const struct class_report *c)
+{
+	char words[128], line[1024], v[64];
+
+	for (int i = 0; i < c->n_students; i++) {
+		report_group(r, NULL, c->students[i]);
+		for (int k = 0; k < c->n_missions; k++) {
+			const struct mission *m = c->missions[k];
+			const struct attempt_sum *a = &c->sums[i][k];
+			size_t n;
+			if (a->attempts == 0)
+				continue;
+			snprintf(line, sizeof line, "%s; at best %d of %d met",
+			    sum_words(m, a, words, sizeof words), a->best_met,
+			    m->n_requirements);
+			for (int q = 0; q < m->n_requirements; q++) {
+				if (!isfinite(a->best[q]))
+					continue;
+				cmd_requirement_value(r, &m->requirements[q], a->best[q], v,
+				    sizeof v);
+				n = strlen(line);
+				snprintf(line + n, sizeof line - n, "; best %s %s",
+				    m->requirements[q].id, v);
+			}
+			report_note(r, m->id, line);
+		}
+	}
+}
+
+enum cmd_status cmd_mission_report(struct session *s, const struct cmd_call *c,
+    const char *dir)
+{
+	static struct class_report cr;
+	static struct grade_files files;
+	static struct graded g;
+	const struct clmax_table *t;
+	const char *note, *base = strrchr(dir, '/');
+	char copies[4096], sub[600], err[4200], copy[4600], title[4200];
+	bool csv = cmd_given(c, "csv"), json = session_json(s);
+	struct report *r = NULL;
+
+	if ((t = session_clmax(s, &note)) == NULL) {
+		session_errorf(s, "the section table is missing, so nothing can be "
+		    "graded: %s", note);
+		return CMD_ERROR;
+	}
+	if (csv && json) {
+		session_errorf(s, "mission report answers in --csv or --json, not "
+		    "both");
+		return CMD_USAGE;
+	}
+	/* The teacher's own copies, one folder per drop folder. */
+	snprintf(sub, sizeof sub, "collected/%s", base != NULL && base[1] ?
+	    base + 1 : dir);
+	if (!userdir_make(sub, copies, sizeof copies, err, sizeof err)) {
+		session_errorf(s, "no folder of yours to keep the copies in: %s", err);
+		return CMD_ERROR;
+	}
+	for (int i = 0; i < cr.n_missions; i++)
+		free(cr.missions[i]);
+	memset(&cr, 0, sizeof cr);
+	files.n = 0;
+	add_folder(&files, dir);
+	if (!csv)
+		r = report_begin(s, dir);   /* titled once the class is counted */
+	for (int i = 0; i < files.n; i++) {
+		int st, mi;
+		memset(&g, 0, sizeof g);
+		cr.files++;
+		owner_login(files.path[i], g.login, sizeof g.login);
+		if (!keep_copy(files.path[i], copies, copy, sizeof copy, err,
+		    sizeof err) || !(g.loaded = load_design_or_handin(copy,
+		    FILEIO_OWN, &g)) || !g.handin) {
+			cr.refused++;
+			if (r != NULL)
+				report_warning(r, "%s: not graded: %s", files.path[i],
+				    g.loaded || g.error[0] == '\0' ? "not a hand-in" :
+				    g.error[0] ? g.error : err);
+			continue;
+		}
+		if ((mi = mission_index(s, &cr, g.mission)) < 0 ||
+		    (st = student_index(&cr, g.login)) < 0) {
+			cr.refused++;
+			if (r != NULL)
+				report_warning(r, "%s: not graded: no mission '%s' here",
+				    files.path[i], g.mission);
+			continue;
+		}
+		judge(cr.missions[mi], t, &g);
+		add_attempt(&cr, st, mi, &g);
+	}
+	for (int i = 0; i < files.n; i++)
+		free(files.path[i]);
+	if (csv) {
+		report_class_csv(s, &cr);
+		return cr.refused > 0 ? CMD_ERROR : CMD_OK;
+	}
+	snprintf(title, sizeof title, "The class in %s: %d hand-in%s from %d "
+	    "student%s, graded again here (copies kept in %s):", dir, cr.files,
+	    cr.files == 1 ? "" : "s", cr.n_students, cr.n_students == 1 ? "" :
+	    "s", copies);
+	report_set_title(r, title);
+	report_string(r, "folder", "folder", dir);
+	report_string(r, "copies", "copies", copies);
+	report_string(r, "rbt_version", "rbt version", RBT_VERSION);
+	report_class_text(r, &cr);
+	report_json(r, "students", class_json(&cr));
+	report_end(r);
+	return cr.refused > 0 ? CMD_ERROR : CMD_OK;
 }

@@ -1066,11 +1066,15 @@ enum cmd_status cmd_mission(struct session *s, const struct cmd_call *c)
 		return verb_retry(s);
 	if (strcmp(verb, "check") == 0)
 		return verb_check(s, c->argc - 2, c->argv + 2);
+	if (strcmp(verb, "report") == 0 && c->argc == 3)
+		return cmd_mission_report(s, c, c->argv[2]);
+	if (strcmp(verb, "handin") == 0 && c->argc == 3)
+		return cmd_mission_handin(s, c, c->argv[2]);
 	if (strcmp(verb, "grade") == 0 && c->argc >= 4)
 		return cmd_mission_grade(s, c, c->argv[2], c->argc - 3, c->argv + 3);
 	session_errorf(s, "mission takes list, start ID, resume ID, briefing, "
-	    "requirements, changes, hint, submit, retry, progress, check FILE..., or "
-	    "grade MISSION FILE...; got "
+	    "requirements, changes, hint, submit, retry, progress, check FILE..., "
+	    "grade MISSION FILE..., handin FOLDER or report FOLDER; got "
 	    "'%s'%s", verb, strcmp(verb, "start") == 0 ||
 	    strcmp(verb, "grade") == 0 ? " with the wrong arguments" : "");
 	return CMD_USAGE;

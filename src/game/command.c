@@ -92,6 +92,10 @@ static const struct cmd_option mission_options[] = {
 	  "header row, then one row per design and requirement (file, login, "
 	  "design, mission, requirement, value in SI, low, high, met, error, "
 	  "rbt version, time)" },
+	{ "setup", NULL, false, 0, 0, "", "for 'mission handin': make FOLDER "
+	  "the class's drop folder (mode 1733: students add, none lists)" },
+	{ "group", "GROUP", true, 0, 0, "", "for 'mission handin --setup': "
+	  "only this group may hand in (mode 3730)" },
 	{ NULL, NULL, false, 0, 0, NULL, NULL },
 };
 
@@ -290,7 +294,8 @@ static const struct cmd_entry table[] = {
 	  0, 0, cmd_redo, NULL, CMD_ARG_NONE, CMD_ARG_NONE,
 	  "designing" },
 	{ "mission", "list|start ID|resume ID|briefing|requirements|changes|"
-	  "hint|submit|retry|progress|check FILE...|grade MISSION FILE...",
+	  "hint|submit|retry|progress|check FILE...|grade MISSION FILE...|"
+	  "handin FOLDER|report FOLDER",
 	  "play, check and grade missions",
 	  "The missions: list them, start one (its flawed design opens), hear "
 	  "the briefing, see each requirement's state and what you may change "
@@ -300,7 +305,13 @@ static const struct cmd_entry table[] = {
 	  "be failed and passed, and grade a class: 'grade MISSION' with design "
 	  "files or folders of them (each folder's .json files in name order), "
 	  "each design a row even when it does not load, as text, --json or "
-	  "--csv; the status is 1 when a design could not be graded.",
+	  "--csv; the status is 1 when a design could not be graded. 'handin "
+	  "FOLDER' hands the open mission design and its record in to a "
+	  "class's drop folder, which the teacher makes with 'handin --setup "
+	  "FOLDER' (--group G for a class group); 'report FOLDER' copies what "
+	  "is there into the teacher's own folder, grades each again and shows "
+	  "the class by students and missions (--csv: a row per student, a "
+	  "column per mission).",
 	  1, CMD_ARGS_MAX - 1, cmd_mission, mission_options, CMD_ARG_NONE,
 	  CMD_ARG_NONE, "missions" },
 	{ "figures", "[GROUP]",

@@ -105,9 +105,16 @@ void cmd_requirement_unknown(const struct design *d,
     const struct clmax_table *t, const struct requirement *q,
     const struct req_result *res, char *buf, size_t size);
 
-/* cmd_grade.c: `mission grade MISSION FILE|FOLDER...` (c for --csv). */
+/* cmd_grade.c: `mission grade MISSION FILE...` (c for --csv); `mission
+ * handin FOLDER` (c for --setup and --group). */
 enum cmd_status cmd_mission_grade(struct session *s, const struct cmd_call *c,
     const char *which, int n, char **args);
+enum cmd_status cmd_mission_handin(struct session *s, const struct cmd_call *c,
+    const char *dir);
+/* `mission report FOLDER`: a drop folder's hand-ins copied, graded again,
+ * the class by students and missions. */
+enum cmd_status cmd_mission_report(struct session *s, const struct cmd_call *c,
+    const char *dir);
 
 /* Whether the player's progress has the tutorial passed. */
 bool cmd_tutorial_passed(void);

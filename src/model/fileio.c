@@ -444,7 +444,7 @@ void fileio_dir_of(const char *path, char *dir, size_t size)
 		snprintf(dir, size, "%.*s", (int)(slash - path), path);
 }
 
-static bool write_fully(int fd, const char *data, size_t len)
+bool fileio_write_fully(int fd, const char *data, size_t len)
 {
 	while (len > 0) {
 		ssize_t w = write(fd, data, len);
@@ -655,7 +655,7 @@ bool fileio_write_atomic(const char *path, const char *data, size_t len,
 	    new_file_mode(how));
 	/* The temporary file holds the whole new text, on disk, before the
 	 * rename makes it the file: a crash leaves the old one or the new. */
-	if (!write_fully(fd, data, len) ||
+	if (!fileio_write_fully(fd, data, len) ||
 	    (!(how & FILEIO_NO_SYNC) && fsync(fd) != 0) ||
 	    (unnamed && !name_temporary(fd, dfd, name, tmp, sizeof tmp)))
 		saved = errno ? errno : EIO;

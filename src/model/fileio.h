@@ -82,6 +82,10 @@ enum {
 bool fileio_write_atomic(const char *path, const char *data, size_t len,
     unsigned how, char *err, size_t err_size);
 
+/* Writes all len bytes to fd, going on after a signal; false on an
+ * error (errno says which). */
+bool fileio_write_fully(int fd, const char *data, size_t len);
+
 /* Whether fileio_write_atomic() with how would write at path, without
  * writing: false with its "PATH: reason". */
 bool fileio_may_replace(const char *path, unsigned how, char *err,
