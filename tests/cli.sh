@@ -246,6 +246,28 @@ check "mission report grades the class again" 0 "passed, 2 attempts, FLAGGED" ""
 check "mission report --csv: a row per login, a column per mission" 0 '^login,tutorial$' "" -- mission report "$drop" --csv
 check "mission grade takes a hand-in, graded from its design" 0 ",tutorial,stall,27\.[0-9]*,,28,true," "" -- mission grade tutorial "$drop/$handed" --csv
 
+# Two sessions at once on one home: each submission is kept (the progress
+# file is read, added to and written under a lock), 8 at a time.
+shared="$tmp/shared-home"
+i=0
+while [ $i -lt 4 ]; do
+	printf 'mission start stubby-wing\nmission submit\n' |
+	    XDG_DATA_HOME="$shared" "$bin" --text >/dev/null 2>&1 &
+	printf 'mission start tail-heavy\nmission submit\n' |
+	    XDG_DATA_HOME="$shared" "$bin" --text >/dev/null 2>&1 &
+	i=$((i + 1))
+done
+wait
+if XDG_DATA_HOME="$shared" "$bin" mission progress 2>&1 |
+    grep -q "stubby-wing .*4 submissions" &&
+    XDG_DATA_HOME="$shared" "$bin" mission progress 2>&1 |
+    grep -q "tail-heavy .*4 submissions"; then
+	ok "eight sessions submitting at once on one home lose none"
+else
+	bad "eight sessions submitting at once on one home lose none" \
+	    "$(XDG_DATA_HOME="$shared" "$bin" mission progress 2>&1)"
+fi
+
 check "mission list --json lists the missions" 0 '"id":	"tutorial"' "" -- mission list --json
 check "mission check --json says each file's result" 0 '"start_fails":	3' "" -- mission check missions/01-stubby-wing.json --json
 

@@ -554,12 +554,21 @@ static void keep_submission(struct session *s, const struct mission *m,
 {
 	static struct progress p;
 	char path[4200], err[4400];
+	int lock = -1;
 	bool ok;
 
 	if (session_read_only(s))
 		return;
+	/* Read, added to and written under the lock: another session on the
+	 * same home waits its turn, and both submissions are kept. */
+	if (progress_path(path, sizeof path, err, sizeof err) &&
+	    (lock = progress_lock(path, err, sizeof err)) < 0) {
+		session_printf(s, "(Not recorded: %s.)", err);
+		return;
+	}
 	load_progress(&p, &ok, err, sizeof err);
 	if (!ok) {
+		progress_unlock(lock);
 		session_printf(s, "(Not recorded: %s.)", err);
 		return;
 	}
@@ -567,6 +576,7 @@ static void keep_submission(struct session *s, const struct mission *m,
 	if (!progress_path(path, sizeof path, err, sizeof err) ||
 	    !progress_save(path, &p, err, sizeof err))
 		session_errorf(s, "the progress was not saved: %s", err);
+	progress_unlock(lock);
 	if (!kept_design_path(m, true, path, sizeof path, err, sizeof err) ||
 	    !design_save(path, session_design(s), 0, err, sizeof err))
 		session_errorf(s, "your design for it was not kept: %s", err);

@@ -6,7 +6,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cjson/cJSON.h>
 
@@ -181,4 +184,38 @@ bool progress_save(const char *path, const struct progress *p, char *err,
 	    size);
 	cJSON_free(text);
 	return ok;
+}
+
+int progress_lock(const char *path, char *err, size_t err_size)
+{
+	char lock[4200], dir[4200];
+	const char *slash = strrchr(path, '/');
+	int fd;
+
+	/* Its folder first, as the first save would make it. */
+	if (slash != NULL && slash != path) {
+		snprintf(dir, sizeof dir, "%.*s", (int)(slash - path), path);
+		if (!fileio_make_dirs(dir, err, err_size))
+			return -1;
+	}
+	snprintf(lock, sizeof lock, "%s.lock", path);
+	fd = open(lock, O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0600);
+	if (fd < 0) {
+		msg_fail(err, err_size, "%s: %s", lock, strerror(errno));
+		return -1;
+	}
+	while (flock(fd, LOCK_EX) != 0) {
+		if (errno != EINTR) {
+			msg_fail(err, err_size, "%s: %s", lock, strerror(errno));
+			close(fd);
+			return -1;
+		}
+	}
+	return fd;
+}
+
+void progress_unlock(int fd)
+{
+	if (fd >= 0)
+		close(fd);   /* closing the file lets the lock go */
 }

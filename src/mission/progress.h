@@ -47,4 +47,11 @@ bool progress_parse(const char *name, const char *text, size_t len,
 bool progress_save(const char *path, const struct progress *p, char *err,
     size_t err_size);
 
+/* Holds the lock beside path (PATH.lock, the player's own) so that two
+ * sessions on one home each add their submission to the file, one after
+ * the other, and neither's is lost; a descriptor for progress_unlock(), or
+ * -1 with "PATH: reason" when it cannot be taken. */
+int progress_lock(const char *path, char *err, size_t err_size);
+void progress_unlock(int fd);
+
 #endif
