@@ -196,6 +196,15 @@ check "mission check: a changes part missing after prepare" 1 "" "changes.parts\
 sed 's|"set wing span_m 3.5 --panel 2"|"mission check '"$tmp"'/recurse.json"|' missions/01-stubby-wing.json >"$tmp/recurse.json"
 check "mission check: a mission that runs a mission is refused" 1 "" "solution\[0\]: 'mission check .*recurse.json' is not a command a mission may run (they are: add, remove, move, rotate, set, undo, redo" -- mission check "$tmp/recurse.json"
 
+# The checker says why in the game's own words, every requirement the
+# solution still fails with its value and limit, and how thin a passing
+# mission's margins are.
+sed 's|"set wing span_m 3.5 --panel 2"|"set wing spam_m 3.5 --panel 2"|' missions/01-stubby-wing.json >"$tmp/typo.json"
+check "mission check: a failing step gives the game's reason" 1 "" "fails: a wing has no 'spam_m'; did you mean 'span_m'?" -- mission check "$tmp/typo.json"
+sed 's|"set wing span_m 3.5 --panel 2"|"set wing span_m 2.6 --panel 2"|' missions/01-stubby-wing.json >"$tmp/short.json"
+check "mission check: each requirement still failed, with value and limit" 1 "" "still fails 'glide': best lift-to-drag ratio 11.6, needs at least 12.5; its solution still fails 'range'" -- mission check "$tmp/short.json"
+check "mission check: a pass shows each requirement's margin" 0 "glide: best lift-to-drag ratio 9.5 at the start, 13.2 after the solution; needs at least 12.5" "" -- mission check missions/01-stubby-wing.json
+
 # A student's design graded: the trainer as shipped against the stubby-wing
 # mission passes its numbers but not the rules (it changed nothing wrong),
 # and the JSON says so field by field.

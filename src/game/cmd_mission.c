@@ -159,22 +159,50 @@ static bool load_mission(struct session *s, const char *path,
 
 /* Runs the mission's prepare commands on its start design, in a session of
  * its own that writes nothing: the flawed design the player meets. */
+/* The last error a session of a mission's own steps said: the game's
+ * reason a step failed ("a wing has no 'spam_m'; did you mean ..."). */
+struct step_errors {
+	char last[600];
+};
+
+static void keep_error(void *user, enum session_line kind, const char *line)
+{
+	struct step_errors *e = user;
+
+	if (kind == SESSION_LINE_ERROR)
+		snprintf(e->last, sizeof e->last, "%s", line);
+}
+
+/* A session to run a mission's steps in, on its start, saying nothing but
+ * keeping the last error in e. */
+static struct session *steps_session(struct session *s,
+    const struct design *start, struct step_errors *e)
+{
+	struct session *t = session_create(session_data_dir(s));
+
+	e->last[0] = '\0';
+	session_set_read_only(t, true);
+	session_set_edits_only(t, true);
+	session_set_verbosity(t, 0);
+	session_open_design(t, start, "");
+	session_set_output(t, keep_error, e);
+	return t;
+}
+
 static bool prepare(struct session *s, const char *path, struct mission *m,
     char *err, size_t size)
 {
+	struct step_errors e;
 	struct session *t;
 	bool ok = true;
 
 	if (m->n_prepare == 0)
 		return true;
-	t = session_create(session_data_dir(s));
-	session_set_read_only(t, true);
-	session_set_edits_only(t, true);
-	session_open_design(t, &m->start, "");
+	t = steps_session(s, &m->start, &e);
 	for (int i = 0; i < m->n_prepare && ok; i++)
 		if (cmd_run_line(t, m->prepare[i]) != CMD_OK) {
-			snprintf(err, size, "%s: prepare[%d]: '%s' fails", path, i,
-			    m->prepare[i]);
+			snprintf(err, size, "%s: prepare[%d]: '%s' fails: %s", path, i,
+			    m->prepare[i], e.last[0] ? e.last : "it gives no reason");
 			ok = false;
 		}
 	if (ok)
@@ -862,42 +890,118 @@ static enum cmd_status verb_retry(struct session *s)
 }
 
 /* Plays a mission's solution on a session of its own, read-only. */
+/* A growing list of reasons, "...; ...". */
+struct reasons {
+	char *buf;
+	size_t size;
+};
+
+static void add_reason(void *user, const char *reason)
+{
+	struct reasons *w = user;
+	size_t n = strlen(w->buf);
+
+	snprintf(w->buf + n, w->size - n, "%s%s", n ? "; " : "", reason);
+}
+
+/* Whether m's solution, run on its start, passes every requirement within
+ * the allowed changes: false with every reason in why (a step's failure in
+ * the game's words, each requirement still failed with its value and
+ * limit, each breach of the allowed changes). The solution's design into
+ * *after when it passes (for the margins). */
 static bool solution_passes(struct session *s, const struct mission *m,
-    char *why, size_t size)
+    char *why, size_t size, struct design *after)
 {
 	static struct req_result res[MISSION_REQUIREMENTS_MAX];
-	struct session *t = session_create(session_data_dir(s));
+	struct step_errors e;
+	struct session *t = steps_session(s, &m->start, &e);
 	const struct clmax_table *table = session_clmax(t, NULL);
+	struct report *r;
 	bool ok = true;
 	int met;
 
-	session_set_read_only(t, true);
-	session_set_edits_only(t, true);
-	session_open_design(t, &m->start, "");
-	session_set_verbosity(t, 0);
+	why[0] = '\0';
 	for (int i = 0; i < m->n_solution && ok; i++)
 		if (cmd_run_line(t, m->solution[i]) != CMD_OK) {
-			snprintf(why, size, "its solution's step %d ('%s') fails", i + 1,
-			    m->solution[i]);
+			snprintf(why, size, "its solution's step %d ('%s') fails: %s",
+			    i + 1, m->solution[i], e.last[0] ? e.last :
+			    "it gives no reason");
 			ok = false;
 		}
 	if (ok && table != NULL) {
+		char value[64], bound[256];
+		r = report_begin(s, NULL);   /* for the units only: never ended */
 		met = mission_judge(m, session_design(t), table, res);
-		if (met < m->n_requirements) {
-			for (int i = 0; i < m->n_requirements; i++)
-				if (!res[i].met) {
-					snprintf(why, size, "its solution still fails '%s'",
-					    m->requirements[i].id);
-					break;
-				}
+		for (int i = 0; i < m->n_requirements && met < m->n_requirements;
+		    i++) {
+			size_t n = strlen(why);
+			if (res[i].met)
+				continue;
+			cmd_requirement_bound(r, &m->requirements[i], bound,
+			    sizeof bound);
+			if (res[i].known)
+				cmd_requirement_value(r, &m->requirements[i], res[i].value,
+				    value, sizeof value);
+			snprintf(why + n, size - n, "%sits solution still fails '%s': "
+			    "%s %s, needs %s", n ? "; " : "", m->requirements[i].id,
+			    mission_figure_label(m->requirements[i].figure),
+			    res[i].known ? value : "cannot be found", bound);
+		}
+		report_free(r);
+		if (met < m->n_requirements)
 			ok = false;
-		} else if (!mission_changes_allowed(m, session_design(t), why,
-		    size)) {
+		if (mission_breaches(m, session_design(t), add_reason,
+		    &(struct reasons){ why, size }) > 0) {
+			size_t n = strlen(why);
+			snprintf(why + n, size - n, " (outside the allowed changes: the "
+			    "solution made them)");
 			ok = false;
 		}
+		if (ok && after != NULL)
+			*after = *session_design(t);
 	}
 	session_destroy(t);
 	return ok;
+}
+
+/* How thin a passing mission's margins are: each requirement's value at
+ * the start and after the solution, beside its limit (a line each in
+ * text, "margins" in o). */
+static void say_margins(struct session *s, const struct mission *m,
+    const struct clmax_table *t, const struct req_result *start,
+    const struct design *after, cJSON *o)
+{
+	static struct req_result res[MISSION_REQUIREMENTS_MAX];
+	struct report *r = report_begin(s, NULL);
+	cJSON *list = cJSON_AddArrayToObject(o, "margins");
+	char a[64], b[64], bound[256];
+
+	mission_judge(m, after, t, res);
+	for (int i = 0; i < m->n_requirements; i++) {
+		const struct requirement *q = &m->requirements[i];
+		cJSON *e = cJSON_CreateObject();
+		cmd_requirement_bound(r, q, bound, sizeof bound);
+		snprintf(a, sizeof a, "cannot be found");
+		snprintf(b, sizeof b, "cannot be found");
+		if (start[i].known)
+			cmd_requirement_value(r, q, start[i].value, a, sizeof a);
+		if (res[i].known)
+			cmd_requirement_value(r, q, res[i].value, b, sizeof b);
+		if (!session_json(s))
+			session_printf(s, "  %s: %s %s at the start, %s after the "
+			    "solution; needs %s", q->id, mission_figure_label(q->figure),
+			    a, b, bound);
+		cJSON_AddStringToObject(e, "id", q->id);
+		cJSON_AddItemToObject(e, "start", start[i].known ?
+		    cJSON_CreateNumber(start[i].value) : cJSON_CreateNull());
+		cJSON_AddItemToObject(e, "solution", res[i].known ?
+		    cJSON_CreateNumber(res[i].value) : cJSON_CreateNull());
+		cJSON_AddNumberToObject(e, "limit", q->compare == REQ_BETWEEN &&
+		    res[i].known && fabs(res[i].value - q->value2) <
+		    fabs(res[i].value - q->value) ? q->value2 : q->value);
+		cJSON_AddItemToArray(list, e);
+	}
+	report_free(r);
 }
 
 static enum cmd_status verb_check(struct session *s, int argc, char **argv)
@@ -905,9 +1009,10 @@ static enum cmd_status verb_check(struct session *s, int argc, char **argv)
 	static struct req_result res[MISSION_REQUIREMENTS_MAX];
 	const char *note;
 	const struct clmax_table *t = session_clmax(s, &note);
+	static struct design after;
 	struct report *r = NULL;
 	cJSON *list = NULL;
-	char why[512];
+	char why[2000];
 	int bad = 0;
 
 	if (argc < 1) {
@@ -940,7 +1045,7 @@ static enum cmd_status verb_check(struct session *s, int argc, char **argv)
 		} else if (m->n_solution == 0) {
 			snprintf(why, sizeof why, "no solution to show it can be "
 			    "passed");
-		} else if (!solution_passes(s, m, why, sizeof why)) {
+		} else if (!solution_passes(s, m, why, sizeof why, &after)) {
 			/* why says it */
 		} else {
 			why[0] = '\0';
@@ -951,6 +1056,7 @@ static enum cmd_status verb_check(struct session *s, int argc, char **argv)
 				    m->n_requirements, m->n_requirements == 1 ? "" : "s",
 				    m->n_solution, m->n_solution == 1 ? "" : "s",
 				    m->n_requirements == 1 ? "it" : "them all");
+			say_margins(s, m, t, res, &after, o);
 		}
 		if (why[0] != '\0') {
 			bad++;

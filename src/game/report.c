@@ -804,6 +804,12 @@ enum cmd_status report_end(struct report *r)
 	} else {
 		write_text(r);
 	}
+	report_free(r);
+	return CMD_OK;
+}
+
+void report_free(struct report *r)
+{
 	for (int i = 0; i < r->n_lines; i++)
 		free(r->lines[i].text);
 	free(r->lines);
@@ -811,5 +817,4 @@ enum cmd_status report_end(struct report *r)
 	cJSON_Delete(r->not_found);
 	cJSON_Delete(r->root);
 	free(r);
-	return CMD_OK;
 }

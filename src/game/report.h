@@ -179,4 +179,7 @@ void report_warning(struct report *r, const char *fmt, ...)
 /* Writes the report to the session and frees it; CMD_OK. */
 enum cmd_status report_end(struct report *r);
 
+/* Frees the report without writing it (one begun for its units only). */
+void report_free(struct report *r);
+
 #endif
