@@ -200,10 +200,21 @@ check "mission check: a mission that runs a mission is refused" 1 "" "solution\[
 # solution still fails with its value and limit, and how thin a passing
 # mission's margins are.
 sed 's|"set wing span_m 3.5 --panel 2"|"set wing spam_m 3.5 --panel 2"|' missions/01-stubby-wing.json >"$tmp/typo.json"
-check "mission check: a failing step gives the game's reason" 1 "" "fails: a wing has no 'spam_m'; did you mean 'span_m'?" -- mission check "$tmp/typo.json"
+check "mission check: a failing step gives the game's reason" 1 "warning: id 'stubby-wing' is also" "fails: a wing has no 'spam_m'; did you mean 'span_m'?" -- mission check "$tmp/typo.json"
 sed 's|"set wing span_m 3.5 --panel 2"|"set wing span_m 2.6 --panel 2"|' missions/01-stubby-wing.json >"$tmp/short.json"
-check "mission check: each requirement still failed, with value and limit" 1 "" "still fails 'glide': best lift-to-drag ratio 11.6, needs at least 12.5; its solution still fails 'range'" -- mission check "$tmp/short.json"
+check "mission check: each requirement still failed, with value and limit" 1 "warning: id 'stubby-wing' is also" "still fails 'glide': best lift-to-drag ratio 11.6, needs at least 12.5; its solution still fails 'range'" -- mission check "$tmp/short.json"
 check "mission check: a pass shows each requirement's margin" 0 "glide: best lift-to-drag ratio 9.5 at the start, 13.2 after the solution; needs at least 12.5" "" -- mission check missions/01-stubby-wing.json
+
+# Caught at check: a percent where the figure is a fraction, a figure that
+# is not one (the valid ones listed), a requirement without a hint and an
+# id another mission has (warnings).
+sed 's/"between": \[0.05, 0.25\]/"between": [5, 25]/' missions/02-tail-heavy.json >"$tmp/percent.json"
+check "mission check: a percent for a fraction is caught" 1 "" "did you mean 0.05, a fraction, not a percent?" -- mission check "$tmp/percent.json"
+sed 's/"figure": "static_margin",/"figure": "min_sink_rate_m_s",/' missions/02-tail-heavy.json >"$tmp/figure.json"
+check "mission check: a figure that is not one lists the figures" 1 "" "is not a figure (the figures: stall_speed_m_s, " -- mission check "$tmp/figure.json"
+sed 's/"hint": "The static margin is[^"]*"/"hint": ""/' missions/02-tail-heavy.json >"$tmp/nohint.json"
+check "mission check: a requirement without a hint is a warning" 0 "warning: requirements\[0\] ('stable') has no hint" "" -- mission check "$tmp/nohint.json"
+check "mission check: an id another mission has is a warning" 0 "warning: id 'tail-heavy' is also .*02-tail-heavy.json's: 'mission start tail-heavy' finds that one, not this" "" -- mission check "$tmp/nohint.json"
 
 # A student's design graded: the trainer as shipped against the stubby-wing
 # mission passes its numbers but not the rules (it changed nothing wrong),

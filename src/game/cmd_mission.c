@@ -7,6 +7,7 @@
  * folder, lab-wide folders in $XDG_DATA_DIRS and $XDG_DATA_HOME/rbt/missions.
  */
 #include <dirent.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -964,6 +965,52 @@ static bool solution_passes(struct session *s, const struct mission *m,
 	return ok;
 }
 
+/* What a mission file may get wrong without failing: a requirement with
+ * no hint (T.B.D. can then only say it is not met), an id another mission
+ * on the search path already has (`mission start ID` finds that one).
+ * Each said as a warning line, and listed in o's "warnings". */
+static void check_warnings(struct session *s, const char *file,
+    const struct mission *m, cJSON *o)
+{
+	struct mission *other = xcalloc(1, sizeof *other);
+	char *paths[MISSIONS_MAX], err[2048], mine[PATH_MAX], theirs[PATH_MAX];
+	cJSON *list = cJSON_AddArrayToObject(o, "warnings");
+	char line[1200];
+	int n = mission_files(s, paths);
+
+	for (int i = 0; i < m->n_requirements; i++)
+		if (m->requirements[i].hint[0] == '\0') {
+			snprintf(line, sizeof line, "requirements[%d] ('%s') has no "
+			    "hint: T.B.D. can only say that it is not met", i,
+			    m->requirements[i].id);
+			cJSON_AddItemToArray(list, cJSON_CreateString(line));
+			if (!session_json(s))
+				session_printf(s, "  warning: %s", line);
+		}
+	int at = -1;      /* this file's place on the search path, if any */
+
+	if (realpath(file, mine) == NULL)
+		snprintf(mine, sizeof mine, "%s", file);
+	for (int i = 0; i < n && at < 0; i++)
+		if (realpath(paths[i], theirs) != NULL && strcmp(mine, theirs) == 0)
+			at = i;
+	for (int i = 0; i < n; i++) {
+		if (i == at || !load_mission(s, paths[i], FILEIO_FOUND, other, err,
+		    sizeof err) || strcmp(other->id, m->id) != 0)
+			continue;
+		/* The search takes the first file with the id. */
+		snprintf(line, sizeof line, "id '%s' is also %s's: 'mission start "
+		    "%s' finds %s", m->id, paths[i], m->id, at >= 0 && at < i ?
+		    "this one, and that one is hidden" : "that one, not this");
+		cJSON_AddItemToArray(list, cJSON_CreateString(line));
+		if (!session_json(s))
+			session_printf(s, "  warning: %s", line);
+		break;
+	}
+	free_paths(paths, n);
+	free(other);
+}
+
 /* How thin a passing mission's margins are: each requirement's value at
  * the start and after the solution, beside its limit (a line each in
  * text, "margins" in o). */
@@ -1058,6 +1105,8 @@ static enum cmd_status verb_check(struct session *s, int argc, char **argv)
 				    m->n_requirements == 1 ? "it" : "them all");
 			say_margins(s, m, t, res, &after, o);
 		}
+		if (m != NULL)
+			check_warnings(s, argv[i], m, o);
 		if (why[0] != '\0') {
 			bad++;
 			if (m != NULL && r == NULL)

@@ -179,12 +179,19 @@ static bool read_number(const cJSON *obj, const char *key, const char *path,
 static bool limit_in_reach(enum req_figure f, double v, const char *path,
     const char *key, char *err, size_t size)
 {
+	char hint[96] = "";
+
 	if (v >= figures[f].min && v <= figures[f].max)
 		return true;
+	/* 5 for a static margin of 0.05: a percent where a fraction is. */
+	if (figures[f].max <= 1.0 && v / 100.0 >= figures[f].min &&
+	    v / 100.0 <= figures[f].max)
+		snprintf(hint, sizeof hint, "; did you mean %g, a fraction, not a "
+		    "percent?", v / 100.0);
 	return msg_fail(err, size, "%s.%s: %g is out of any airplane's reach: a "
-	    "%s is from %g to %g%s%s (%s)", path, key, v, figures[f].label,
+	    "%s is from %g to %g%s%s (%s)%s", path, key, v, figures[f].label,
 	    figures[f].min, figures[f].max, figures[f].unit[0] ? " " : "",
-	    figures[f].unit, figures[f].why);
+	    figures[f].unit, figures[f].why, hint);
 }
 
 static bool read_requirement(const cJSON *o, int i, struct requirement *r,
@@ -213,10 +220,16 @@ static bool read_requirement(const cJSON *o, int i, struct requirement *r,
 		const char *names[REQ_FIGURE_COUNT], *near;
 		for (int k = 0; k < REQ_FIGURE_COUNT; k++)
 			names[k] = figures[k].key;
+		char all[2048] = "";
 		near = names_nearest(figure, names, REQ_FIGURE_COUNT, 4);
-		return msg_fail(err, size, "%s.figure: '%s' is not a figure%s%s%s",
-		    path, figure, near ? "; did you mean '" : "", near ? near : "",
-		    near ? "'?" : "");
+		for (int k = 0; k < REQ_FIGURE_COUNT; k++) {
+			size_t n = strlen(all);
+			snprintf(all + n, sizeof all - n, "%s%s", k ? ", " : "",
+			    names[k]);
+		}
+		return msg_fail(err, size, "%s.figure: '%s' is not a figure%s%s%s "
+		    "(the figures: %s)", path, figure, near ? "; did you mean '" :
+		    "", near ? near : "", near ? "'?" : "", all);
 	}
 	r->figure = (enum req_figure)f;
 	most = cJSON_GetObjectItemCaseSensitive(o, "at_most");
