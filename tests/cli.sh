@@ -216,6 +216,15 @@ sed 's/"hint": "The static margin is[^"]*"/"hint": ""/' missions/02-tail-heavy.j
 check "mission check: a requirement without a hint is a warning" 0 "warning: requirements\[0\] ('stable') has no hint" "" -- mission check "$tmp/nohint.json"
 check "mission check: an id another mission has is a warning" 0 "warning: id 'tail-heavy' is also .*02-tail-heavy.json's: 'mission start tail-heavy' finds that one, not this" "" -- mission check "$tmp/nohint.json"
 
+# A lab folder ships its own start design beside the mission, read from
+# there and never from outside it.
+mkdir -p "$tmp/labm"
+cp data/designs/trainer.json "$tmp/labm/start.json"
+sed -e 's|"designs/trainer.json"|"./start.json"|' -e 's/"id": "stubby-wing"/"id": "lab-stubby"/' missions/01-stubby-wing.json >"$tmp/labm/m.json"
+check "mission check: a start design beside the mission" 0 "(lab-stubby): the start fails 3 of 3" "" -- mission check "$tmp/labm/m.json"
+sed 's|"designs/trainer.json"|"./../start.json"|' missions/01-stubby-wing.json >"$tmp/labm/out.json"
+check "mission check: a start design may not leave the mission's folder" 1 "" "never '..' or from '/'" -- mission check "$tmp/labm/out.json"
+
 # A student's design graded: the trainer as shipped against the stubby-wing
 # mission passes its numbers but not the rules (it changed nothing wrong),
 # and the JSON says so field by field.

@@ -470,18 +470,29 @@ static bool read_changes(const cJSON *root, struct mission *m, char *err,
 	return true;
 }
 
-static bool read_start(const cJSON *root, const char *data_dir,
-    struct mission *m, char *err, size_t size)
+/* The start design: "designs/..." under the data directory, or
+ * "./NAME.json" beside the mission file (name), never leaving its folder;
+ * or a design object. */
+static bool read_start(const cJSON *root, const char *name,
+    const char *data_dir, struct mission *m, char *err, size_t size)
 {
 	const cJSON *d = cJSON_GetObjectItemCaseSensitive(root, "design");
 	char path[4096], inner[1200];
 
 	if (cJSON_IsString(d)) {
-		if (strstr(d->valuestring, "..") != NULL || d->valuestring[0] == '/')
+		const char *p = d->valuestring, *slash = strrchr(name, '/');
+		bool beside = strncmp(p, "./", 2) == 0;
+		if (strstr(p, "..") != NULL || p[0] == '/')
 			return msg_fail(err, size, "design: a path under the data "
-			    "directory, like \"designs/trainer.json\"");
-		snprintf(path, sizeof path, "%s/%s", data_dir, d->valuestring);
-		if (!design_load(path, &m->start, inner, sizeof inner))
+			    "directory, like \"designs/trainer.json\", or beside the "
+			    "mission, like \"./start.json\" (never '..' or from '/')");
+		if (beside)
+			snprintf(path, sizeof path, "%.*s/%s", slash != NULL ?
+			    (int)(slash - name) : 1, slash != NULL ? name : ".", p + 2);
+		else
+			snprintf(path, sizeof path, "%s/%s", data_dir, p);
+		if (!design_load_from(path, FILEIO_FOUND, &m->start, inner,
+		    sizeof inner))
 			return msg_fail(err, size, "design: %s", inner);
 		return true;
 	}
@@ -581,8 +592,8 @@ static bool read_steps(const cJSON *root, struct mission *m, char *err,
 	return true;
 }
 
-static bool read_mission(const cJSON *root, const char *data_dir,
-    struct mission *m, char *err, size_t size)
+static bool read_mission(const cJSON *root, const char *name,
+    const char *data_dir, struct mission *m, char *err, size_t size)
 {
 	static const char *const keys[] = { "format", "version", "id", "title",
 		"goal", "briefing", "story", "success", "design", "prepare",
@@ -610,7 +621,7 @@ static bool read_mission(const cJSON *root, const char *data_dir,
 	if (!design_id_valid(m->id))
 		return msg_fail(err, size, "id: must be 1 to %d of a-z, 0-9, '_' and "
 		    "'-', got '%s'", DESIGN_NAME_MAX, m->id);
-	if (!read_start(root, data_dir, m, err, size) ||
+	if (!read_start(root, name, data_dir, m, err, size) ||
 	    !read_commands(root, "prepare", m->prepare, &m->n_prepare, err,
 	    size) ||
 	    !read_changes(root, m, err, size) ||
@@ -646,7 +657,7 @@ static bool from_root(const char *name, const cJSON *root,
 
 	if (m == NULL)
 		return msg_fail(err, size, "%s: out of memory", name);
-	ok = read_mission(root, data_dir, m, inner, sizeof inner);
+	ok = read_mission(root, name, data_dir, m, inner, sizeof inner);
 	if (ok)
 		*out = *m;
 	else {
