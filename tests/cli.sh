@@ -225,6 +225,12 @@ check "mission check: a start design beside the mission" 0 "(lab-stubby): the st
 sed 's|"designs/trainer.json"|"./../start.json"|' missions/01-stubby-wing.json >"$tmp/labm/out.json"
 check "mission check: a start design may not leave the mission's folder" 1 "" "never '..' or from '/'" -- mission check "$tmp/labm/out.json"
 
+# min_changes: the checker proves no single allowed change passes, and
+# catches a mission that says so wrongly.
+check "mission check: min_changes proved for the ferry" 0 "min_changes 2: none of [0-9]* single allowed changes passes" "" -- mission check missions/06-ferry.json
+sed 's/"solution": \[/"min_changes": 2, "solution": [/' missions/01-stubby-wing.json >"$tmp/one-change.json"
+check "mission check: min_changes with a single change that passes is caught" 1 "warning: id 'stubby-wing'" "says its lesson needs 2 changes, but one passes: 'set wing span_m" -- mission check "$tmp/one-change.json"
+
 # A student's design graded: the trainer as shipped against the stubby-wing
 # mission passes its numbers but not the rules (it changed nothing wrong),
 # and the JSON says so field by field.

@@ -91,6 +91,12 @@ static void test_bad_missions(void **state)
 {
 	(void)state;
 	expect_bad("\"requirements\": []}", "requirements: must be");
+	/* A lesson needs two changes at least, whole ones. */
+	expect_bad("\"min_changes\": 1, \"requirements\": [{\"id\": \"a\", "
+	    "\"figure\": \"mass_kg\", \"at_most\": 1}]}", "min_changes: must be "
+	    "a whole number from 2 to 8");
+	expect_bad("\"min_changes\": 2.5, \"requirements\": [{\"id\": \"a\", "
+	    "\"figure\": \"mass_kg\", \"at_most\": 1}]}", "min_changes: must be");
 	expect_bad("\"requirements\": [{\"id\": \"a\", \"figure\": "
 	    "\"stall_sped_m_s\", \"at_most\": 25}]}",
 	    "requirements[0].figure: 'stall_sped_m_s' is not a figure; did you "

@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <sys/stat.h>
 
 #include <cjson/cJSON.h>
@@ -1011,6 +1012,207 @@ static void check_warnings(struct session *s, const char *file,
 	free(other);
 }
 
+/* --- min_changes: no single allowed change passes -------------------------- */
+
+#define GRID_POINTS 21       /* each range tried at its ends and 19 between */
+
+/* The single change that came closest, and how many were tried. */
+struct single_search {
+	int tried, best_met;
+	double best_short;       /* its shortfall() */
+	char best[160];
+	bool passed;             /* one single change passed: the proof fails */
+	char passing[160];
+};
+
+/* How far the requirements res does not meet are from their limits, each
+ * as a share of its limit (a figure that cannot be found counts 10): of
+ * two changes meeting as many, the one nearer passing. */
+static double shortfall(const struct mission *m, const struct req_result *res)
+{
+	double sum = 0.0;
+
+	for (int i = 0; i < m->n_requirements; i++) {
+		const struct requirement *q = &m->requirements[i];
+		double v = res[i].value, lim = q->compare == REQ_BETWEEN &&
+		    fabs(v - q->value2) < fabs(v - q->value) ? q->value2 : q->value;
+		if (res[i].met)
+			continue;
+		sum += res[i].known ? fabs(v - lim) / fmax(fabs(lim), 1e-9) : 10.0;
+	}
+	return sum;
+}
+
+/* Tries one change (a command on the start), judges it and takes it
+ * back. */
+static void try_change(struct session *t, const struct mission *m,
+    const struct clmax_table *table, const char *line,
+    struct single_search *ss)
+{
+	static struct req_result res[MISSION_REQUIREMENTS_MAX];
+	char why[512];
+	int met;
+
+	if (cmd_run_line(t, line) != CMD_OK)
+		return;     /* not a change this part takes */
+	ss->tried++;
+	met = mission_judge(m, session_design(t), table, res);
+	if (met == m->n_requirements &&
+	    mission_changes_allowed(m, session_design(t), why, sizeof why) &&
+	    !ss->passed) {
+		ss->passed = true;
+		snprintf(ss->passing, sizeof ss->passing, "%s", line);
+	}
+	if (met > ss->best_met || ss->best[0] == '\0' || (met == ss->best_met &&
+	    shortfall(m, res) < ss->best_short)) {
+		ss->best_met = met;
+		ss->best_short = shortfall(m, res);
+		snprintf(ss->best, sizeof ss->best, "%s", line);
+	}
+	cmd_run_line(t, "undo");
+}
+
+/* A numeric parameter of a part over its range, on each panel alone and
+ * on all together when it is a panel's. */
+static void try_numeric(struct session *t, const struct mission *m,
+    const struct clmax_table *table, const struct design_part *p,
+    const struct design_param *row, double lo, double hi,
+    struct single_search *ss)
+{
+	int panels = row->scope == PARAM_PANEL ? p->n_panels[SIDE_RIGHT] : 0;
+
+	for (int k = 0; k < GRID_POINTS; k++) {
+		double v = lo + (hi - lo) * k / (GRID_POINTS - 1);
+		char line[160];
+		if (panels == 0) {
+			snprintf(line, sizeof line, "set %s %s %.6g", p->id, row->key, v);
+			try_change(t, m, table, line, ss);
+			continue;
+		}
+		for (int q = 0; q <= panels; q++) {
+			char which[16];
+			if (q == 0)
+				snprintf(which, sizeof which, "all");
+			else
+				snprintf(which, sizeof which, "%d", q);
+			snprintf(line, sizeof line, "set %s %s %.6g --panel %s", p->id,
+			    row->key, v, which);
+			try_change(t, m, table, line, ss);
+			if (panels == 1)
+				break;
+		}
+	}
+}
+
+/* Whether the mission allows key on part a, and over which range (the
+ * table's where the mission gives none). */
+static bool allowed_range(const struct allowed_change *a,
+    const struct design_param *row, double *lo, double *hi)
+{
+	*lo = row->min;
+	*hi = row->max;
+	if (a->n_params == 0)
+		return true;
+	for (int k = 0; k < a->n_params; k++)
+		if (strcmp(a->params[k], row->key) == 0) {
+			if (isfinite(a->min[k])) {
+				*lo = a->min[k];
+				*hi = a->max[k];
+			}
+			return true;
+		}
+	return false;
+}
+
+static bool word_allowed(const struct allowed_change *a, const char *key)
+{
+	if (a->n_params == 0)
+		return true;
+	for (int k = 0; k < a->n_params; k++)
+		if (strcmp(a->params[k], key) == 0)
+			return true;
+	return false;
+}
+
+/* Tries every single allowed change of m's start: each numeric parameter
+ * on a grid over its range, each kind of flap, the gear retracted or not
+ * (a section's NACA code and added parts are left out). */
+static void search_single_changes(struct session *s, const struct mission *m,
+    const struct clmax_table *table, struct single_search *ss)
+{
+	struct step_errors e;
+	struct session *t = steps_session(s, &m->start, &e);
+	size_t n;
+	const struct design_param *rows = design_params(&n);
+
+	memset(ss, 0, sizeof *ss);
+	ss->best_met = -1;
+	for (int i = 0; i < m->n_allowed && !ss->passed; i++) {
+		const struct allowed_change *a = &m->allowed[i];
+		int pi = design_find_part(&m->start, a->part);
+		const struct design_part *p;
+		if (pi < 0)
+			continue;
+		p = &m->start.parts[pi];
+		for (size_t r = 0; r < n && !ss->passed; r++) {
+			double lo, hi;
+			if (!design_param_applies(&rows[r], p) ||
+			    !allowed_range(a, &rows[r], &lo, &hi))
+				continue;
+			try_numeric(t, m, table, p, &rows[r], lo, hi, ss);
+		}
+		if (word_allowed(a, "flap") && (PART_SURFACES & PART_BIT(p->type)))
+			for (int k = 0; k < FLAP_KIND_COUNT; k++) {
+				char line[160];
+				snprintf(line, sizeof line, "set %s flap %s --panel all",
+				    p->id, design_flap_names()[k]);
+				try_change(t, m, table, line, ss);
+			}
+		if (word_allowed(a, "retractable") && p->type == PART_GEAR) {
+			try_change(t, m, table, "set gear retractable true", ss);
+			try_change(t, m, table, "set gear retractable false", ss);
+		}
+	}
+	session_destroy(t);
+}
+
+/* `mission check`'s proof of min_changes: its line in proof ("" when the
+ * mission declares none), "min_changes" in o; false (why in why) when a
+ * single change passes. */
+static bool prove_min_changes(struct session *s, const struct mission *m,
+    const struct clmax_table *table, cJSON *o, char *why, size_t size,
+    char *proof, size_t proof_size)
+{
+	struct single_search ss;
+	double t0 = (double)clock() / CLOCKS_PER_SEC, secs;
+	cJSON *p;
+
+	proof[0] = '\0';
+	if (m->min_changes == 0)
+		return true;
+	search_single_changes(s, m, table, &ss);
+	secs = (double)clock() / CLOCKS_PER_SEC - t0;
+	p = cJSON_AddObjectToObject(o, "min_changes");
+	cJSON_AddNumberToObject(p, "needs", m->min_changes);
+	cJSON_AddNumberToObject(p, "single_changes_tried", ss.tried);
+	cJSON_AddBoolToObject(p, "proved", !ss.passed);
+	cJSON_AddStringToObject(p, ss.passed ? "passing_change" :
+	    "closest_change", ss.passed ? ss.passing : ss.best);
+	cJSON_AddNumberToObject(p, "closest_met", ss.best_met);
+	cJSON_AddNumberToObject(p, "search_s", secs);
+	if (ss.passed) {
+		snprintf(why, size, "it says its lesson needs %d changes, but one "
+		    "passes: '%s'", m->min_changes, ss.passing);
+		return false;
+	}
+	snprintf(proof, proof_size, "min_changes %d: none of %d single allowed "
+	    "changes passes (NACA codes and added parts are not tried); the "
+	    "closest, '%s', meets %d of %d (searched in %.1f s of processor "
+	    "time)", m->min_changes, ss.tried, ss.best, ss.best_met,
+	    m->n_requirements, secs);
+	return true;
+}
+
 /* How thin a passing mission's margins are: each requirement's value at
  * the start and after the solution, beside its limit (a line each in
  * text, "margins" in o). */
@@ -1059,7 +1261,7 @@ static enum cmd_status verb_check(struct session *s, int argc, char **argv)
 	static struct design after;
 	struct report *r = NULL;
 	cJSON *list = NULL;
-	char why[2000];
+	char why[2000], proof[600];
 	int bad = 0;
 
 	if (argc < 1) {
@@ -1094,6 +1296,9 @@ static enum cmd_status verb_check(struct session *s, int argc, char **argv)
 			    "passed");
 		} else if (!solution_passes(s, m, why, sizeof why, &after)) {
 			/* why says it */
+		} else if (!prove_min_changes(s, m, t, o, why, sizeof why, proof,
+		    sizeof proof)) {
+			/* why says it */
 		} else {
 			why[0] = '\0';
 			if (r == NULL)
@@ -1104,6 +1309,8 @@ static enum cmd_status verb_check(struct session *s, int argc, char **argv)
 				    m->n_solution, m->n_solution == 1 ? "" : "s",
 				    m->n_requirements == 1 ? "it" : "them all");
 			say_margins(s, m, t, res, &after, o);
+			if (proof[0] != '\0' && r == NULL)
+				session_printf(s, "  %s", proof);
 		}
 		if (m != NULL)
 			check_warnings(s, argv[i], m, o);

@@ -597,7 +597,7 @@ static bool read_mission(const cJSON *root, const char *name,
 {
 	static const char *const keys[] = { "format", "version", "id", "title",
 		"goal", "briefing", "story", "success", "design", "prepare",
-		"changes", "requirements", "solution", "steps" };
+		"changes", "requirements", "solution", "steps", "min_changes" };
 	const cJSON *reqs, *item;
 	int i = 0;
 
@@ -605,7 +605,7 @@ static bool read_mission(const cJSON *root, const char *name,
 		return msg_fail(err, size, "must be a JSON object {...}");
 	if (!design_json_format(root, FORMAT_NAME, "a mission file",
 	    MISSION_FORMAT_VERSION, err, size) ||
-	    !design_json_known_keys(root, "", keys, 14, err, size) ||
+	    !design_json_known_keys(root, "", keys, 15, err, size) ||
 	    !design_json_string(root, "id", "", true, DESIGN_NAME_MAX, m->id,
 	    sizeof m->id, err, size) ||
 	    !design_json_string(root, "title", "", true, DESIGN_NAME_MAX,
@@ -621,6 +621,15 @@ static bool read_mission(const cJSON *root, const char *name,
 	if (!design_id_valid(m->id))
 		return msg_fail(err, size, "id: must be 1 to %d of a-z, 0-9, '_' and "
 		    "'-', got '%s'", DESIGN_NAME_MAX, m->id);
+	{
+		const cJSON *mc = cJSON_GetObjectItemCaseSensitive(root,
+		    "min_changes");
+		if (mc != NULL && (!cJSON_IsNumber(mc) || mc->valuedouble < 2 ||
+		    mc->valuedouble > 8 || mc->valuedouble != floor(mc->valuedouble)))
+			return msg_fail(err, size, "min_changes: must be a whole number "
+			    "from 2 to 8 (the changes the lesson needs)");
+		m->min_changes = mc != NULL ? (int)mc->valuedouble : 0;
+	}
 	if (!read_start(root, name, data_dir, m, err, size) ||
 	    !read_commands(root, "prepare", m->prepare, &m->n_prepare, err,
 	    size) ||

@@ -119,6 +119,9 @@ struct mission {
 	 * the design may get (INFINITY: any). */
 	int budget_changes;
 	double budget_added_mass_kg;
+	/* How many changes its lesson needs ("min_changes", 0: not said):
+	 * `mission check` proves that no single allowed change passes. */
+	int min_changes;
 	int n_requirements;
 	struct requirement requirements[MISSION_REQUIREMENTS_MAX];
 	/* Commands that turn the design file into the flawed start (run by the
