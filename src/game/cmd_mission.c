@@ -971,7 +971,7 @@ static bool solution_passes(struct session *s, const struct mission *m,
  * on the search path already has (`mission start ID` finds that one).
  * Each said as a warning line, and listed in o's "warnings". */
 static void check_warnings(struct session *s, const char *file,
-    const struct mission *m, cJSON *o)
+    const struct mission *m, const struct design *after, cJSON *o)
 {
 	struct mission *other = xcalloc(1, sizeof *other);
 	char *paths[MISSIONS_MAX], err[2048], mine[PATH_MAX], theirs[PATH_MAX];
@@ -990,6 +990,23 @@ static void check_warnings(struct session *s, const char *file,
 		}
 	int at = -1;      /* this file's place on the search path, if any */
 
+	/* The file as it is before prepare: a solution that only puts its
+	 * values back is found by comparing with it. */
+	if (after != NULL && m->n_prepare > 0 && load_mission(s, file,
+	    FILEIO_TYPED, other, err, sizeof err)) {
+		int others, back = mission_restorations(&other->start, &m->start,
+		    after, &others);
+		if (back > 0 && others == 0) {
+			snprintf(line, sizeof line, "its solution only puts back %d "
+			    "value%s of the design it starts from: a student who "
+			    "compares with that file wins without learning; leave the "
+			    "broken value out of the allowed changes, or its original out "
+			    "of the range", back, back == 1 ? "" : "s");
+			cJSON_AddItemToArray(list, cJSON_CreateString(line));
+			if (!session_json(s))
+				session_printf(s, "  warning: %s", line);
+		}
+	}
 	if (realpath(file, mine) == NULL)
 		snprintf(mine, sizeof mine, "%s", file);
 	for (int i = 0; i < n && at < 0; i++)
@@ -1313,7 +1330,8 @@ static enum cmd_status verb_check(struct session *s, int argc, char **argv)
 				session_printf(s, "  %s", proof);
 		}
 		if (m != NULL)
-			check_warnings(s, argv[i], m, o);
+			check_warnings(s, argv[i], m, why[0] == '\0' ? &after : NULL,
+			    o);
 		if (why[0] != '\0') {
 			bad++;
 			if (m != NULL && r == NULL)

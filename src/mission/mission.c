@@ -887,6 +887,70 @@ static int part_changes(const struct design_part *s,
 	return count;
 }
 
+/* Whether panel value k (a parameter, or "naca"/"flap" past the table)
+ * of x and y differs anywhere both have the panel. */
+static bool panels_differ(const struct design_part *x,
+    const struct design_part *y, const struct design_param *t, size_t n,
+    size_t k)
+{
+	static const char *const panel_choices[] = { "naca", "flap" };
+
+	for (int side = 0; side < 2; side++) {
+		int panels = x->n_panels[side] < y->n_panels[side] ?
+		    x->n_panels[side] : y->n_panels[side];
+		for (int i = 0; i < panels; i++) {
+			const struct design_panel *a = &x->panels[side][i];
+			const struct design_panel *b = &y->panels[side][i];
+			if (k < n ? design_param_get(&t[k], a) != design_param_get(&t[k],
+			    b) : panel_choice_differs(a, b, panel_choices[k - n]))
+				return true;
+		}
+	}
+	return false;
+}
+
+int mission_restorations(const struct design *original,
+    const struct design *start, const struct design *after, int *others)
+{
+	size_t n;
+	const struct design_param *t = design_params(&n);
+	int restored = 0;
+
+	*others = 0;
+	for (int i = 0; i < after->n_parts; i++) {
+		const struct design_part *a = &after->parts[i], *s, *o;
+		int si = design_find_part(start, a->id);
+		int oi = design_find_part(original, a->id);
+		if (si < 0) {
+			(*others)++;        /* a part added: not the file's */
+			continue;
+		}
+		s = &start->parts[si];
+		o = oi >= 0 ? &original->parts[oi] : NULL;
+		for (size_t k = 0; k < n; k++) {
+			if (!param_changed(&t[k], s, a))
+				continue;
+			if (o != NULL && design_param_get(&t[k], o) ==
+			    design_param_get(&t[k], a))
+				restored++;
+			else
+				(*others)++;
+		}
+		if (!(PART_SURFACES & PART_BIT(a->type)))
+			continue;
+		for (size_t k = 0; k < n + 2; k++) {
+			if ((k < n && t[k].scope != PARAM_PANEL) ||
+			    !panels_differ(s, a, t, n, k))
+				continue;
+			if (o != NULL && !panels_differ(o, a, t, n, k))
+				restored++;
+			else
+				(*others)++;
+		}
+	}
+	return restored;
+}
+
 /* The design's mass as loaded: every part, and the fuel in the tanks. */
 static double loaded_mass(const struct design *d)
 {

@@ -198,4 +198,11 @@ int mission_breaches(const struct mission *m, const struct design *d,
 bool mission_changes_allowed(const struct mission *m, const struct design *d,
     char *why, size_t why_size);
 
+/* Of the values after changed from start, how many only put back what
+ * original (the design file before prepare) had; the others, changed to
+ * something new, into *others. A solution made only of restorations is
+ * one a student finds by comparing with the file. */
+int mission_restorations(const struct design *original,
+    const struct design *start, const struct design *after, int *others);
+
 #endif
