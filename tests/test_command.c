@@ -774,9 +774,9 @@ static void test_written_texts_in_units(void **state)
 	assert_int_equal(run(s, "mission start hot-and-high"), CMD_OK);
 	expect_output("From a 5249 ft field");
 	assert_int_equal(run(s, "mission changes"), CMD_OK);
-	expect_output("power_kw from 60 kW (80 hp) to 150 kW (201 hp)");
+	expect_output("power_kw from 60 kW (80 hp) to 125 kW (168 hp)");
 	assert_int_equal(run(s, "set engine power_kw 200"), CMD_OK);
-	expect_output("must stay from 80 hp to 201 hp here, and is 268 hp");
+	expect_output("must stay from 80 hp to 168 hp here, and is 268 hp");
 	assert_int_equal(run(s, "undo"), CMD_OK);
 
 	assert_int_equal(run(s, "units metric"), CMD_OK);
@@ -919,7 +919,8 @@ static void test_one_truth_at_the_sessions_conditions(void **state)
 	assert_int_equal(run(s, "mission start hot-and-high"), CMD_OK);
 	expect_output("The figures are now found where the mission is judged: "
 	    "from a field at 1600 m, ISA +20 K");
-	assert_int_equal(run(s, "set engine power_kw 134"), CMD_OK);
+	assert_int_equal(run(s, "set engine power_kw 125"), CMD_OK);
+	assert_int_equal(run(s, "set engine prop_diameter_m 1.8"), CMD_OK);
 	at = strstr(out.text, "takeoff roll ");
 	assert_non_null(at);
 	assert_int_equal(sscanf(at, "takeoff roll %31[0-9] m", roll), 1);
