@@ -652,12 +652,17 @@ void cmd_list_entry(const struct cmd_entry *e,
 		return;
 	}
 	while (strlen(p) + (size_t)indent > 78) {
-		int room = 78 - indent, cut = 0;
-		for (int k = 0; k < room; k++)
-			if (p[k] == '|' || p[k] == ' ')
+		int room = 78 - indent, cut = 0, blank = 0;
+		/* After an alternative's '|', so a keyword keeps its argument
+		 * ("takeoff-flaps DEG"); at a blank only when no '|' fits. */
+		for (int k = 0; k < room; k++) {
+			if (p[k] == '|')
 				cut = k + 1;
+			else if (p[k] == ' ')
+				blank = k + 1;
+		}
 		if (cut == 0)
-			cut = room;
+			cut = blank > 0 ? blank : room;
 		/* A space at the cut stays off the line's end. */
 		snprintf(out, sizeof out, "%*s%.*s", indent, "",
 		    cut - (p[cut - 1] == ' '), p);
