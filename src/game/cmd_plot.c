@@ -370,11 +370,11 @@ static bool flight_plot(struct session *s, const char *what, struct plot *p)
 static void axis_in_units(struct session *s, const char **label, char *buf,
     size_t size, struct plot *p, bool x)
 {
-	static const struct { const char *metric, *aviation; double factor; }
+	/* An axis's metric unit, its quantity and its size in SI. */
+	static const struct { const char *metric; enum qty q; double si; }
 	    units[] = {
-		{ "(m/s)", "(kt)", 1.0 / 0.514444 },
-		{ "(m)", "(ft)", 1.0 / 0.3048 },
-		{ "(kW)", "(hp)", 1.0 / 0.745700 },
+		{ "(m/s)", Q_SPEED, 1.0 }, { "(m)", Q_LENGTH, 1.0 },
+		{ "(kW)", Q_POWER, 1000.0 },
 	};
 	size_t n = strlen(*label);
 
@@ -382,11 +382,11 @@ static void axis_in_units(struct session *s, const char **label, char *buf,
 		return;
 	for (size_t i = 0; i < sizeof units / sizeof units[0]; i++) {
 		size_t m = strlen(units[i].metric);
-		double f = units[i].factor;
+		const char *unit;
+		double f = units[i].si * report_factor_in(s, units[i].q, &unit);
 		if (n < m || strcmp(*label + n - m, units[i].metric) != 0)
 			continue;
-		snprintf(buf, size, "%.*s%s", (int)(n - m), *label,
-		    units[i].aviation);
+		snprintf(buf, size, "%.*s(%s)", (int)(n - m), *label, unit);
 		*label = buf;
 		for (int k = 0; k < p->n_series; k++)
 			for (int j = 0; j < p->series[k].n; j++)

@@ -201,6 +201,16 @@ void report_format(const struct report *r, double si, enum qty q, char *buf,
 	format_value(r, si, q, buf, size);
 }
 
+double report_factor_in(const struct session *s, enum qty q,
+    const char **unit)
+{
+	const struct qty_text *t = &qty_texts[q][s != NULL &&
+	    session_units(s) == UNITS_AVIATION];
+
+	*unit = t->unit;
+	return t->factor;
+}
+
 void report_format_in(struct session *s, double si, enum qty q, char *buf,
     size_t size)
 {
@@ -258,18 +268,21 @@ static bool metric_figure(double v, const char *unit, double *si,
  * than metric: "984 ft (300 m)". */
 static bool after_other_units(const char *line, const char *open)
 {
-	static const char *const other[] = { "ft", "kt", "lb", "hp", "NM",
-	    "ft/min", "lbf", "ft2", "lb/h" };
 	const char *end = open, *word;
+	size_t n;
 
 	while (end > line && end[-1] == ' ')
 		end--;
 	for (word = end; word > line && word[-1] != ' '; word--)
 		;
-	for (size_t i = 0; i < sizeof other / sizeof other[0]; i++)
-		if ((size_t)(end - word) == strlen(other[i]) &&
-		    strncmp(word, other[i], (size_t)(end - word)) == 0)
+	n = (size_t)(end - word);
+	/* An aviation unit of the quantities' table that is not also metric. */
+	for (size_t q = 0; q < sizeof qty_texts / sizeof qty_texts[0]; q++) {
+		const char *u = qty_texts[q][1].unit;
+		if (strcmp(u, qty_texts[q][0].unit) != 0 && strlen(u) == n &&
+		    strncmp(word, u, n) == 0)
 			return true;
+	}
 	return false;
 }
 

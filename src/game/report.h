@@ -123,6 +123,11 @@ void report_format(const struct report *r, double si, enum qty q, char *buf,
 void report_format_in(struct session *s, double si, enum qty q, char *buf,
     size_t size);
 
+/* How q reads in s's units: the factor from SI, and its unit's symbol
+ * ("kt") into *unit. */
+double report_factor_in(const struct session *s, enum qty q,
+    const char **unit);
+
 /* A unit's symbol ("m/s", "%", "kg") as session s says it: the symbol, or
  * with speech on its words ("metres per second", "percent"). */
 const char *report_unit(const struct session *s, const char *unit);
