@@ -229,7 +229,7 @@ bool cmd_load_mass(struct session *s, const struct design *d,
     struct airplane_def *a, const char *asked, bool quiet)
 {
 	const struct design_operations *o = &d->operations;
-	struct airplane_def tried;
+	struct point_mass_def was = a->load;
 	char *end;
 	double kg;
 
@@ -256,12 +256,12 @@ bool cmd_load_mass(struct session *s, const struct design *d,
 			    "0, not '%s'", asked);
 		return false;
 	}
-	tried = *a;
-	if (mass_load_to(&tried, kg) <= 0.0) {
+	if (mass_load_to(a, kg) <= 0.0) {
 		struct mass_props parts;
-		if (mass_properties(&tried, &parts) == PHYS_OK &&
+		if (mass_properties(a, &parts) == PHYS_OK &&
 		    parts.mass_kg > kg + 0.05) {
 			char have[64];
+			a->load = was;   /* only the load moved: the mass as it was */
 			if (quiet)
 				return false;
 			report_format_in(s, parts.mass_kg, Q_MASS, have, sizeof have);
@@ -270,7 +270,6 @@ bool cmd_load_mass(struct session *s, const struct design *d,
 			return false;
 		}
 	}
-	*a = tried;
 	return true;
 }
 
@@ -279,17 +278,18 @@ bool cmd_load_asked_mass(struct session *s, const struct cmd_call *c,
 {
 	const char *asked = cmd_text(c, "mass");
 
-	return asked != NULL ? cmd_load_mass(s, d, a, asked, false) :
-	    cmd_conditions_airplane(s, d, a);
+	if (asked != NULL)
+		return cmd_load_mass(s, d, a, asked, false);
+	cmd_conditions_airplane(s, d, a);
+	return true;
 }
 
-bool cmd_conditions_airplane(struct session *s, const struct design *d,
+void cmd_conditions_airplane(struct session *s, const struct design *d,
     struct airplane_def *a)
 {
 	/* Another design than the one the mass was asked for may not take it
 	 * (its parts heavier): then its own, as the header says. */
 	cmd_load_mass(s, d, a, session_conditions(s)->mass, true);
-	return true;
 }
 
 /* Words for the mass the figures are at: "1157 kg (its maximum takeoff
@@ -1179,9 +1179,9 @@ enum cmd_status cmd_simulate(struct session *s, const struct cmd_call *c)
 	FILE *trace = NULL;
 
 	if (!design_of_call(s, c, &d, path, sizeof path) ||
-	    !airplane_of(s, &d, path, &a, &map, &table) ||
-	    !cmd_conditions_airplane(s, &d, &a))
+	    !airplane_of(s, &d, path, &a, &map, &table))
 		return CMD_ERROR;
+	cmd_conditions_airplane(s, &d, &a);
 	memset(&start, 0, sizeof start);
 	memset(&plan, 0, sizeof plan);
 	memset(&log, 0, sizeof log);

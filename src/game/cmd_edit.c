@@ -168,9 +168,10 @@ static bool figures_of(struct session *s, const struct design *d,
 	char err[256];
 
 	cmd_conditions_for(s, d, &pc);
-	return t != NULL && design_to_airplane(d, &a, NULL, err, sizeof err) &&
-	    cmd_conditions_airplane(s, d, &a) &&
-	    perf_figures(&a, t, &pc, f) == PHYS_OK && f->trimmable;
+	if (t == NULL || !design_to_airplane(d, &a, NULL, err, sizeof err))
+		return false;
+	cmd_conditions_airplane(s, d, &a);
+	return perf_figures(&a, t, &pc, f) == PHYS_OK && f->trimmable;
 }
 
 /* Every figure a change moved, old and new (verbosity full). */

@@ -10,7 +10,6 @@
  * design and its record, written as a new file in a class's drop folder
  * (src/model/handin.h), graded the same way.
  */
-#include <dirent.h>
 #include <math.h>
 #include <pwd.h>
 #include <stdio.h>
@@ -44,11 +43,6 @@ struct grade_files {
 	bool from_folder[GRADE_FILES_MAX];
 };
 
-static int by_name(const void *a, const void *b)
-{
-	return strcmp(*(char *const *)a, *(char *const *)b);
-}
-
 static void add_file(struct grade_files *f, const char *path, bool folder)
 {
 	if (f->n >= GRADE_FILES_MAX)
@@ -59,26 +53,15 @@ static void add_file(struct grade_files *f, const char *path, bool folder)
 
 static void add_folder(struct grade_files *f, const char *dir)
 {
-	DIR *d = opendir(dir);
-	struct dirent *e;
-	int first = f->n;
+	int got = fileio_json_files(dir, f->path + f->n, GRADE_FILES_MAX - f->n);
 
-	if (d == NULL) {
+	if (got < 0) {
 		add_file(f, dir, false);   /* its row says why */
 		return;
 	}
-	while ((e = readdir(d)) != NULL) {
-		size_t len = strlen(e->d_name);
-		char path[4096];
-		if (e->d_name[0] == '.' || len < 6 ||
-		    strcmp(e->d_name + len - 5, ".json") != 0)
-			continue;
-		snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
-		add_file(f, path, true);
-	}
-	closedir(d);
-	qsort(f->path + first, (size_t)(f->n - first), sizeof f->path[0],
-	    by_name);
+	for (int i = 0; i < got; i++)
+		f->from_folder[f->n + i] = true;
+	f->n += got;
 }
 
 /* The login of the file's owner, or its uid in digits; "" for none. */

@@ -6,7 +6,6 @@
  * requirement by requirement). Missions come from the install's missions
  * folder, lab-wide folders in $XDG_DATA_DIRS and $XDG_DATA_HOME/rbt/missions.
  */
-#include <dirent.h>
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
@@ -79,11 +78,6 @@ static int mission_folders(struct session *s, char dirs[][4096])
 	return n;
 }
 
-static int compare_paths(const void *a, const void *b)
-{
-	return strcmp(*(char *const *)a, *(char *const *)b);
-}
-
 /* Every mission file's path, sorted within each folder (free each). */
 static int mission_files(struct session *s, char **paths)
 {
@@ -91,23 +85,9 @@ static int mission_files(struct session *s, char **paths)
 	int n = 0, folders = mission_folders(s, dirs);
 
 	for (int f = 0; f < folders; f++) {
-		DIR *d = opendir(dirs[f]);
-		struct dirent *e;
-		int first = n;
-		if (d == NULL)
-			continue;
-		while ((e = readdir(d)) != NULL && n < MISSIONS_MAX) {
-			size_t len = strlen(e->d_name);
-			char p[8192];
-			if (len < 6 || strcmp(e->d_name + len - 5, ".json") != 0)
-				continue;
-			if (snprintf(p, sizeof p, "%s/%s", dirs[f], e->d_name) <
-			    (int)sizeof p)
-				paths[n++] = xstrdup(p);
-		}
-		closedir(d);
-		qsort(paths + first, (size_t)(n - first), sizeof paths[0],
-		    compare_paths);
+		int got = fileio_json_files(dirs[f], paths + n, MISSIONS_MAX - n);
+		if (got > 0)
+			n += got;
 	}
 	return n;
 }
@@ -583,7 +563,7 @@ static void keep_submission(struct session *s, const struct mission *m,
     int met, bool passed)
 {
 	static struct progress p;
-	char path[4200], err[4400];
+	char path[4200], file[4096], err[4400];   /* file: as load_progress's */
 	int lock = -1;
 	bool ok;
 
@@ -591,8 +571,8 @@ static void keep_submission(struct session *s, const struct mission *m,
 		return;
 	/* Read, added to and written under the lock: another session on the
 	 * same home waits its turn, and both submissions are kept. */
-	if (progress_path(path, sizeof path, err, sizeof err) &&
-	    (lock = progress_lock(path, err, sizeof err)) < 0) {
+	if (!progress_path(file, sizeof file, err, sizeof err) ||
+	    (lock = progress_lock(file, err, sizeof err)) < 0) {
 		session_printf(s, "(Not recorded: %s.)", err);
 		return;
 	}
@@ -603,8 +583,7 @@ static void keep_submission(struct session *s, const struct mission *m,
 		return;
 	}
 	progress_record(&p, m->id, met, passed);
-	if (!progress_path(path, sizeof path, err, sizeof err) ||
-	    !progress_save(path, &p, err, sizeof err))
+	if (!progress_save(file, &p, err, sizeof err))
 		session_errorf(s, "the progress was not saved: %s", err);
 	progress_unlock(lock);
 	if (!kept_design_path(m, true, path, sizeof path, err, sizeof err) ||

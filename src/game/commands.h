@@ -168,8 +168,8 @@ bool cmd_load_mass(struct session *s, const struct design *d,
 bool cmd_load_asked_mass(struct session *s, const struct cmd_call *c,
     const struct design *d, struct airplane_def *a);
 /* Loads a to the session's conditions' mass (its own where the design
- * cannot take it); true. */
-bool cmd_conditions_airplane(struct session *s, const struct design *d,
+ * cannot take it). */
+void cmd_conditions_airplane(struct session *s, const struct design *d,
     struct airplane_def *a);
 /* "1157.0 kg (its maximum takeoff mass)", "(as loaded)", for a header. */
 void cmd_mass_words(struct session *s, const struct design *d,

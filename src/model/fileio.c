@@ -4,6 +4,7 @@
 
 #include "msg.h"
 #include "sanitize.h"
+#include "xalloc.h"
 
 #include <dirent.h>
 #include <errno.h>
@@ -701,4 +702,30 @@ bool fileio_make_dirs(const char *dir, char *err, size_t err_size)
 		if (c == '\0')
 			return true;
 	}
+}
+
+static int compare_names(const void *a, const void *b)
+{
+	return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+int fileio_json_files(const char *dir, char **paths, int max)
+{
+	DIR *d = opendir(dir);
+	struct dirent *e;
+	int n = 0;
+
+	if (d == NULL)
+		return -1;
+	while ((e = readdir(d)) != NULL && n < max) {
+		size_t len = strlen(e->d_name);
+		char p[8192];
+		if (len < 6 || strcmp(e->d_name + len - 5, ".json") != 0)
+			continue;
+		if (snprintf(p, sizeof p, "%s/%s", dir, e->d_name) < (int)sizeof p)
+			paths[n++] = xstrdup(p);
+	}
+	closedir(d);
+	qsort(paths, (size_t)n, sizeof paths[0], compare_names);
+	return n;
 }

@@ -91,6 +91,11 @@ bool fileio_write_fully(int fd, const char *data, size_t len);
 bool fileio_may_replace(const char *path, unsigned how, char *err,
     size_t err_size);
 
+/* The .json files of folder dir (not those below it), as "DIR/NAME"
+ * paths in name order, at most max (free each); -1 when dir cannot be
+ * opened. */
+int fileio_json_files(const char *dir, char **paths, int max);
+
 /* Makes the folder dir and every missing one above it (mode 0700, for a
  * player's own files); false with "PATH: reason" when one cannot be. */
 bool fileio_make_dirs(const char *dir, char *err, size_t err_size);
