@@ -132,6 +132,12 @@ wait_gone() {
 
 keys() { t send-keys -t game "$@"; }
 
+# keys_times N KEY: KEY pressed N times.
+keys_times() {
+	_kt=0
+	while [ "$_kt" -lt "$1" ]; do keys "$2"; _kt=$((_kt + 1)); done
+}
+
 # game_pid: the game's pid, once it runs; empty if it does not within the
 # wait. The pane's shell runs rbt as its child, through env: until env has
 # exec'd it, that child has another name, and signalling it would not

@@ -28,8 +28,7 @@ keys Down Down Down Down
 wait_for "five notches take it off: the flight display" "Flight: Trainer"
 wait_for "on the runway, throttle closed" "throttle    0 %"
 wait_for "the attitude shown in numbers and a horizon" "attitude: pitch 0, bank 0 deg"
-i=0
-while [ $i -lt 10 ]; do keys PPage; i=$((i + 1)); done
+keys_times 10 PPage
 wait_for "PgUp opens the throttle, a command at a time" "throttle  100 %"
 keys w w w
 wait_for "w warps time, up to 8 times here" "warp 8x"
@@ -80,8 +79,7 @@ keys t
 wait_for "the preflight warns it will pitch away" "Preflight: unstable in pitch"
 keys Down Down Down Down Down
 wait_for "pulled anyway" "Flight: Trainer"
-i=0
-while [ $i -lt 10 ]; do keys PPage; i=$((i + 1)); done
+keys_times 10 PPage
 keys w
 wait_for "after lift-off it pitches up into the stall warning" "stall warning"
 keys x Escape

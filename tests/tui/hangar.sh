@@ -97,8 +97,7 @@ wait_for "back at 80x24, the card still pinned" "│ Slim glider fuselage *│"
 keys Enter
 wait_for "Enter again unpins it, and it follows again" \
     "│ Pressurised small-jet fuselage *│"
-i=0
-while [ $i -lt 17 ]; do keys Down; i=$((i + 1)); done
+keys_times 17 Down
 wait_for "the grid scrolls to the tanks" "│ Small fuel tank, 60 litres *│"
 keys a
 wait_for "a adds the highlighted part" "Added Small fuel tank, 60 litres as 'tank'"
@@ -106,8 +105,7 @@ wait_for "and the hangar selects it" "> tank  "
 keys u
 
 # The wing designer: a slider, a typed value, the panels; Esc drops it all.
-i=0
-while [ $i -lt 12 ]; do keys Up; i=$((i + 1)); done
+keys_times 12 Up
 keys Down
 wait_for "the wing selected" "> wing  "
 keys w
@@ -116,8 +114,7 @@ wait_for "with the wing drawn from above" "from above"
 wait_for "and from ahead" "from ahead"
 wait_for "and its section" "section NACA 2412"
 wait_for "and the figures it moves, stall onset among them" "stall starts root"
-i=0
-while [ $i -lt 6 ]; do keys Down; i=$((i + 1)); done
+keys_times 6 Down
 wait_for "Down walks the parameters to the span" "> span .*2.5 m"
 wait_for "each with its limits and meaning" "0.05 to 40 m: root to tip"
 keys Right
@@ -137,8 +134,7 @@ wait_for "Esc drops the changes" "The designer's changes were dropped"
 wait_for "and the design is as it was" "static margin 23.5 % MAC"
 keys w
 wait_for "the designer again" "Wing designer: wing"
-i=0
-while [ $i -lt 6 ]; do keys Down; i=$((i + 1)); done
+keys_times 6 Down
 keys Right Right
 wait_for "two slider steps" "span  *\[.*\] 2.7 m"
 t resize-window -t game -x 60 -y 20
@@ -156,8 +152,7 @@ wait_for "one undo takes the span back" "static margin 23.5 % MAC"
 # changes, the design ends as the designer's copy did.
 keys w
 wait_for "the designer for the order of changes" "Wing designer: wing"
-i=0
-while [ $i -lt 6 ]; do keys Down; i=$((i + 1)); done
+keys_times 6 Down
 keys Right PgDn PgDn
 wait_for "all panels" "all 2 panels"
 keys Right PgUp PgUp
@@ -181,8 +176,7 @@ wait_gone "and Esc leaves it" "Fuselage designer"
 keys Down Down Down Down w
 wait_for "an engine has a designer" "Part designer: engine"
 wait_for "a fixed-pitch propeller has a pitch" "propeller pitch .*0.79"
-i=0
-while [ $i -lt 12 ]; do keys Down; i=$((i + 1)); done
+keys_times 12 Down
 keys Right
 wait_for "made constant-speed" "> fixed pitch .* no"
 wait_for "it has a design speed instead" "propeller design .*55 m/s"
@@ -321,8 +315,7 @@ wait_for "the mission starts" "stubby"
 keys Escape Down w
 wait_for "the wing's designer" "Wing designer: wing"
 wait_for "a place the mission does not allow" "the mission: not this"
-i=0
-while [ $i -lt 6 ]; do keys Down; i=$((i + 1)); done
+keys_times 6 Down
 wait_for "the span's range, the mission's first" "the mission: 1 to 5; 0.05 to 40 m"
 stop_server
 

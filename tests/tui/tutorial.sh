@@ -65,12 +65,10 @@ keys Escape
 wait_for "and he names the tag's keys" "'t' hangs the red REMOVE BEFORE"
 keys t
 wait_for "t hangs the tag" "notches"
-i=0
-while [ $i -lt 5 ]; do keys Down; i=$((i + 1)); done
+keys_times 5 Down
 wait_for "Down pulls it off: the flight, and he names PgUp" \
     "PgUp opens the throttle"
-i=0
-while [ $i -lt 10 ]; do keys PPage; i=$((i + 1)); done
+keys_times 10 PPage
 wait_for "PgUp to full throttle: it lifts off, and he names the flight's keys" \
     "'l' levels off 300 m up"
 keys l
