@@ -210,8 +210,10 @@ check "mission check: a pass shows each requirement's margin" 0 "glide: best lif
 # id another mission has (warnings).
 sed 's/"between": \[0.05, 0.25\]/"between": [5, 25]/' missions/02-tail-heavy.json >"$tmp/percent.json"
 check "mission check: a percent for a fraction is caught" 1 "" "did you mean 0.05, a fraction, not a percent?" -- mission check "$tmp/percent.json"
-sed 's/"figure": "static_margin",/"figure": "min_sink_rate_m_s",/' missions/02-tail-heavy.json >"$tmp/figure.json"
-check "mission check: a figure that is not one lists the figures" 1 "" "is not a figure (the figures: stall_speed_m_s, " -- mission check "$tmp/figure.json"
+sed 's/"figure": "static_margin",/"figure": "happiness",/' missions/02-tail-heavy.json >"$tmp/figure.json"
+check "mission check: a figure that is not one says where the figures are" 1 "" "is not a figure (a figure is any number 'rbt analyze --json' gives, or one flown: takeoff_ground_roll_m, climb_time_s, bank_after_20_s_rad; 'mission figures' lists them all)" -- mission check "$tmp/figure.json"
+check "mission figures: every figure a requirement may name, with its unit" 0 "  min_sink_rate_m_s                least sink rate, in m/s" "" -- mission figures
+check "mission figures --json: each with its key, label, unit and whether flown" 0 "\"figure\":.*\"dutch_roll_damping\"" "" -- mission figures --json
 sed 's/"hint": "The static margin is[^"]*"/"hint": ""/' missions/02-tail-heavy.json >"$tmp/nohint.json"
 check "mission check: a requirement without a hint is a warning" 0 "warning: requirements\[0\] ('stable') has no hint" "" -- mission check "$tmp/nohint.json"
 check "mission check: an id another mission has is a warning" 0 "warning: id 'tail-heavy' is also .*02-tail-heavy.json's: 'mission start tail-heavy' finds that one, not this" "" -- mission check "$tmp/nohint.json"

@@ -16,7 +16,9 @@
 #include "../src/game/keys.h"
 #include "../src/game/summary.h"
 #include "../src/mission/mission.h"
+#include "../src/mission/require.h"
 #include "../src/model/design.h"
+#include "../src/model/design_file.h"
 #include "test_util.h"
 
 struct capture {
@@ -974,6 +976,66 @@ static void test_one_truth_at_the_sessions_conditions(void **state)
 	assert_int_equal(run(s, "conditions altitude 3"), CMD_USAGE);
 }
 
+/* Every number `analyze --json` gives (but the conditions it is at) can
+ * be a requirement, and a requirement on it judges the same number at the
+ * same conditions, for each starter: one table of keys, one value. */
+static void test_every_analysis_figure_is_a_requirement(void **state)
+{
+	static const char *const starters[] = { "trainer", "bizjet",
+		"sailplane", "drone" };
+	static const char *const conditions[] = { "cruise_altitude_m",
+		"load_kg", "landing_flaps_rad", "takeoff_flaps_rad" };
+	static struct mission m;
+	static struct design d;
+	struct session *s = *state;
+	struct req_result res;
+	char text[1024], err[512], path[256];
+	int tried = 0;
+
+	for (size_t k = 0; k < 4; k++) {
+		cJSON *root, *item;
+		char cmd[64];
+		snprintf(cmd, sizeof cmd, "open %s", starters[k]);
+		assert_int_equal(run(s, cmd), CMD_OK);
+		assert_int_equal(run(s, "analyze --json"), CMD_OK);
+		root = cJSON_Parse(out.text);
+		assert_non_null(root);
+		snprintf(path, sizeof path, "%s/designs/%s.json", test_data_dir(),
+		    starters[k]);
+		assert_true(design_load(path, &d, err, sizeof err));
+		cJSON_ArrayForEach(item, root) {
+			bool condition = false;
+			if (!cJSON_IsNumber(item))
+				continue;
+			for (size_t c = 0; c < 4; c++)
+				condition |= strcmp(item->string, conditions[c]) == 0;
+			if (condition)
+				continue;
+			if (mission_figure_from_key(item->string) < 0)
+				fail_msg("%s: '%s' is not a figure", starters[k],
+				    item->string);
+			snprintf(text, sizeof text, "{\"format\": \"rbt-mission\", "
+			    "\"version\": 1, \"id\": \"t\", \"title\": \"T\", "
+			    "\"goal\": \"g\", \"briefing\": [\"b\"], \"design\": "
+			    "\"designs/%s.json\", \"requirements\": [{\"id\": \"r\", "
+			    "\"figure\": \"%s\", \"at_most\": 0}]}", starters[k],
+			    item->string);
+			if (!mission_parse("m.json", text, strlen(text),
+			    test_data_dir(), &m, err, sizeof err))
+				fail_msg("%s: %s", item->string, err);
+			mission_judge(&m, &d, session_clmax(s, NULL), &res);
+			if (!res.known || fabs(res.value - item->valuedouble) >
+			    1e-9 * fmax(1.0, fabs(item->valuedouble)))
+				fail_msg("%s: %s is %.10g in analyze, %.10g (%s) judged",
+				    starters[k], item->string, item->valuedouble,
+				    res.value, res.known ? "known" : "not known");
+			tried++;
+		}
+		cJSON_Delete(root);
+	}
+	assert_true(tried > 4 * 60);
+}
+
 /* The mass and the flaps are conditions too: set once, every answer is
  * at them (the header, figures, why, the Now line, the flight and its
  * debrief), and a mass the parts already exceed is refused. */
@@ -1371,6 +1433,8 @@ int main(void)
 		    setup, teardown),
 		cmocka_unit_test_setup_teardown(
 		    test_one_truth_at_the_sessions_conditions, setup, teardown),
+		cmocka_unit_test_setup_teardown(
+		    test_every_analysis_figure_is_a_requirement, setup, teardown),
 		cmocka_unit_test_setup_teardown(
 		    test_the_flown_climb_is_the_steady_one, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_the_rules_as_they_happen, setup,

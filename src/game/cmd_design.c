@@ -23,7 +23,7 @@
 #include "../physics/perf.h"
 #include "../physics/stability.h"
 #include "commands.h"
-#include "derivatives.h"
+#include "../mission/derivatives.h"
 #include "flightrun.h"
 #include "../physics/pilot.h"
 #include "report.h"

@@ -16,6 +16,7 @@
 
 #include <cjson/cJSON.h>
 
+#include "../mission/figures.h"
 #include "../mission/progress.h"
 #include "../mission/require.h"
 #include "../model/design_file.h"
@@ -253,6 +254,23 @@ struct mission *cmd_mission_find(struct session *s, const char *which)
 	return NULL;
 }
 
+/* The units a figure of the analysis's kind k is said in. */
+static enum qty qty_of_kind(enum figure_kind k)
+{
+	static const enum qty q[FK_KIND_COUNT] = {
+		[FK_SPEED] = Q_SPEED, [FK_CLIMB] = Q_CLIMB, [FK_GROUND] = Q_GROUND,
+		[FK_ALTITUDE] = Q_ALTITUDE, [FK_LENGTH] = Q_LENGTH,
+		[FK_AREA] = Q_AREA, [FK_MASS] = Q_MASS, [FK_TIME] = Q_TIME,
+		[FK_COEFF] = Q_COEFF, [FK_RATIO] = Q_RATIO,
+		[FK_DRAG_COEFF] = Q_DRAG_COEFF, [FK_DERIV] = Q_DERIV,
+		[FK_SLOPE] = Q_SLOPE, [FK_ANGLE] = Q_ANGLE, [FK_FREQ] = Q_FREQ,
+		[FK_WING_LOADING] = Q_WING_LOADING,
+		[FK_POWER_LOADING] = Q_POWER_LOADING, [FK_MACH] = Q_MACH,
+	};
+
+	return (int)k >= 0 && k < FK_KIND_COUNT ? q[k] : Q_NUMBER;
+}
+
 /* The units a figure is said in. */
 static enum qty qty_of(enum req_figure f)
 {
@@ -295,10 +313,11 @@ static enum qty qty_of(enum req_figure f)
 	case REQ_CRUISE_REYNOLDS:
 		return Q_NUMBER;
 	case REQ_CLIMB_TIME:
+		return Q_TIME;
 	case REQ_FIGURE_COUNT:
 		break;
 	}
-	return Q_TIME;
+	return qty_of_kind(analysis_figure_kind((int)f - REQ_FIGURE_COUNT));
 }
 
 /* "at most 25.0 m/s, at 1500 m, ISA +20 K" */
@@ -1374,6 +1393,33 @@ static enum cmd_status verb_progress(struct session *s)
 	return report_end(r);
 }
 
+/* Every figure a requirement may name, with its words and its unit in a
+ * mission file (SI), the flown ones said as such. */
+static enum cmd_status verb_figures(struct session *s)
+{
+	struct report *r = report_begin(s, "The figures a requirement may name "
+	    "(in a mission file, in SI units):");
+	cJSON *list = cJSON_CreateArray();
+	char line[160];
+
+	for (int i = 0; i < mission_figure_count(); i++) {
+		enum req_figure f = (enum req_figure)i;
+		const char *unit = mission_figure_unit(f);
+		cJSON *o = cJSON_CreateObject();
+		snprintf(line, sizeof line, "%s%s%s%s", mission_figure_label(f),
+		    unit[0] ? ", in " : "", unit, mission_in_flight(f) ?
+		    "; flown by the autopilot" : "");
+		report_note(r, mission_figure_key(f), line);
+		cJSON_AddStringToObject(o, "figure", mission_figure_key(f));
+		cJSON_AddStringToObject(o, "label", mission_figure_label(f));
+		cJSON_AddStringToObject(o, "unit", unit);
+		cJSON_AddBoolToObject(o, "flown", mission_in_flight(f));
+		cJSON_AddItemToArray(list, o);
+	}
+	report_json(r, "figures", list);
+	return report_end(r);
+}
+
 /* Starts a mission with the design the player last submitted for it. */
 static enum cmd_status verb_resume(struct session *s, const char *which)
 {
@@ -1414,6 +1460,8 @@ enum cmd_status cmd_mission(struct session *s, const struct cmd_call *c)
 		return verb_resume(s, c->argv[2]);
 	if (strcmp(verb, "list") == 0)
 		return verb_list(s);
+	if (strcmp(verb, "figures") == 0)
+		return verb_figures(s);
 	if (strcmp(verb, "start") == 0 && c->argc == 3)
 		return verb_start(s, c->argv[2], true);
 	if (strcmp(verb, "briefing") == 0) {
@@ -1443,6 +1491,7 @@ enum cmd_status cmd_mission(struct session *s, const struct cmd_call *c)
 		return cmd_mission_grade(s, c, c->argv[2], c->argc - 3, c->argv + 3);
 	session_errorf(s, "mission takes list, start ID, resume ID, briefing, "
 	    "requirements, changes, hint, submit, retry, progress, check FILE..., "
+	    "figures, "
 	    "grade MISSION FILE..., handin FOLDER or report FOLDER; got "
 	    "'%s'%s", verb, strcmp(verb, "start") == 0 ||
 	    strcmp(verb, "grade") == 0 ? " with the wrong arguments" : "");

@@ -19,7 +19,7 @@
 #include "../physics/flight.h"
 #include "../physics/perf.h"
 #include "commands.h"
-#include "derivatives.h"
+#include "../mission/derivatives.h"
 #include "report.h"
 
 #define G ATMO_G0_MPS2

@@ -294,15 +294,16 @@ static const struct cmd_entry table[] = {
 	  0, 0, cmd_redo, NULL, CMD_ARG_NONE, CMD_ARG_NONE,
 	  "designing" },
 	{ "mission", "list|start ID|resume ID|briefing|requirements|changes|"
-	  "hint|submit|retry|progress|check FILE...|grade MISSION FILE...|"
-	  "handin FOLDER|report FOLDER",
+	  "hint|submit|retry|progress|check FILE...|figures|"
+	  "grade MISSION FILE...|handin FOLDER|report FOLDER",
 	  "play, check and grade missions",
 	  "The missions: list them, start one (its flawed design opens), hear "
 	  "the briefing, see each requirement's state and what you may change "
 	  "(with the budget, if any), get T.B.D.'s hint, "
 	  "submit (your progress and design are kept), start over, or resume "
 	  "with your last design. For teachers: check that mission files can "
-	  "be failed and passed, and grade a class: 'grade MISSION' with design "
+	  "be failed and passed, list the figures a requirement may name, and "
+	  "grade a class: 'grade MISSION' with design "
 	  "files or folders of them (each folder's .json files in name order), "
 	  "each design a row even when it does not load, as text, --json or "
 	  "--csv; the status is 1 when a design could not be graded. 'handin "

@@ -14,6 +14,7 @@
 #include "../model/names.h"
 #include "../physics/perf.h"
 #include "../model/words.h"
+#include "figures.h"
 
 #define FORMAT_NAME "rbt-mission"
 #define MISSION_DEPTH_MAX 10    /* root, design, parts, part, panels, panel,
@@ -89,22 +90,58 @@ static const struct {
 		"the takeoff is flown for at most three minutes, below 300 m/s" },
 };
 
+/* The analysis's other figures follow the enum's, from REQ_FIGURE_COUNT
+ * (figures.h). */
+static int analysis_index(enum req_figure f)
+{
+	int i = (int)f - REQ_FIGURE_COUNT;
+
+	return i >= 0 && i < analysis_figure_count() ? i : -1;
+}
+
 const char *mission_figure_key(enum req_figure f)
 {
-	return (int)f >= 0 && f < REQ_FIGURE_COUNT ? figures[f].key : "unknown";
+	if ((int)f >= 0 && f < REQ_FIGURE_COUNT)
+		return figures[f].key;
+	return analysis_index(f) >= 0 ?
+	    analysis_figure_key(analysis_index(f)) : "unknown";
 }
 
 const char *mission_figure_label(enum req_figure f)
 {
-	return (int)f >= 0 && f < REQ_FIGURE_COUNT ? figures[f].label : "unknown";
+	if ((int)f >= 0 && f < REQ_FIGURE_COUNT)
+		return figures[f].label;
+	return analysis_index(f) >= 0 ?
+	    analysis_figure_label(analysis_index(f)) : "unknown";
 }
 
 int mission_figure_from_key(const char *key)
 {
-	for (int i = 0; i < REQ_FIGURE_COUNT; i++)
+	int i;
+
+	for (i = 0; i < REQ_FIGURE_COUNT; i++)
 		if (strcmp(figures[i].key, key) == 0)
 			return i;
-	return -1;
+	i = analysis_figure_of(key);
+	return i >= 0 ? REQ_FIGURE_COUNT + i : -1;
+}
+
+const char *mission_figure_unit(enum req_figure f)
+{
+	double min, max;
+	const char *unit = "", *why;
+
+	if ((int)f >= 0 && f < REQ_FIGURE_COUNT)
+		return figures[f].unit;
+	if (analysis_index(f) >= 0)
+		figure_kind_limits(analysis_figure_kind(analysis_index(f)), &min,
+		    &max, &unit, &why);
+	return unit;
+}
+
+int mission_figure_count(void)
+{
+	return REQ_FIGURE_COUNT + analysis_figure_count();
 }
 
 static const char *const commands[] = { "add", "remove", "move", "rotate",
@@ -180,18 +217,27 @@ static bool limit_in_reach(enum req_figure f, double v, const char *path,
     const char *key, char *err, size_t size)
 {
 	char hint[96] = "";
+	double min, max;
+	const char *unit, *why;
 
-	if (v >= figures[f].min && v <= figures[f].max)
+	if (f < REQ_FIGURE_COUNT) {
+		min = figures[f].min;
+		max = figures[f].max;
+		unit = figures[f].unit;
+		why = figures[f].why;
+	} else
+		figure_kind_limits(analysis_figure_kind(analysis_index(f)), &min,
+		    &max, &unit, &why);
+	if (v >= min && v <= max)
 		return true;
 	/* 5 for a static margin of 0.05: a percent where a fraction is. */
-	if (figures[f].max <= 1.0 && v / 100.0 >= figures[f].min &&
-	    v / 100.0 <= figures[f].max)
+	if (max <= 1.0 && v / 100.0 >= min && v / 100.0 <= max)
 		snprintf(hint, sizeof hint, "; did you mean %g, a fraction, not a "
 		    "percent?", v / 100.0);
 	return msg_fail(err, size, "%s.%s: %g is out of any airplane's reach: a "
-	    "%s is from %g to %g%s%s (%s)%s", path, key, v, figures[f].label,
-	    figures[f].min, figures[f].max, figures[f].unit[0] ? " " : "",
-	    figures[f].unit, figures[f].why, hint);
+	    "%s is from %g to %g%s%s (%s)%s", path, key, v,
+	    mission_figure_label(f), min, max, unit[0] ? " " : "", unit, why,
+	    hint);
 }
 
 static bool read_requirement(const cJSON *o, int i, struct requirement *r,
@@ -217,19 +263,18 @@ static bool read_requirement(const cJSON *o, int i, struct requirement *r,
 	    sizeof r->hint, err, size))
 		return false;
 	if ((f = mission_figure_from_key(figure)) < 0) {
-		const char *names[REQ_FIGURE_COUNT], *near;
-		for (int k = 0; k < REQ_FIGURE_COUNT; k++)
-			names[k] = figures[k].key;
-		char all[2048] = "";
-		near = names_nearest(figure, names, REQ_FIGURE_COUNT, 4);
-		for (int k = 0; k < REQ_FIGURE_COUNT; k++) {
-			size_t n = strlen(all);
-			snprintf(all + n, sizeof all - n, "%s%s", k ? ", " : "",
-			    names[k]);
-		}
+		const char *names[MISSION_FIGURES_MAX], *near;
+		int n = mission_figure_count();
+		for (int k = 0; k < n && k < MISSION_FIGURES_MAX; k++)
+			names[k] = mission_figure_key((enum req_figure)k);
+		near = names_nearest(figure, names, n < MISSION_FIGURES_MAX ? n :
+		    MISSION_FIGURES_MAX, 4);
 		return msg_fail(err, size, "%s.figure: '%s' is not a figure%s%s%s "
-		    "(the figures: %s)", path, figure, near ? "; did you mean '" :
-		    "", near ? near : "", near ? "'?" : "", all);
+		    "(a figure is any number 'rbt analyze --json' gives, or one "
+		    "flown: %s, %s, %s; 'mission figures' lists them all)", path,
+		    figure, near ? "; did you mean '" : "", near ? near : "",
+		    near ? "'?" : "", figures[REQ_TAKEOFF_ROLL].key,
+		    figures[REQ_CLIMB_TIME].key, figures[REQ_BANK_DRIFT].key);
 	}
 	r->figure = (enum req_figure)f;
 	most = cJSON_GetObjectItemCaseSensitive(o, "at_most");

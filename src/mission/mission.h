@@ -152,7 +152,13 @@ const char *const *mission_step_events(void);
  * comparisons ("at_most"), and back (-1: none). Static. */
 const char *mission_figure_key(enum req_figure f);
 const char *mission_figure_label(enum req_figure f);   /* "stall speed" */
+const char *mission_figure_unit(enum req_figure f);    /* SI: "m/s", "" */
 int mission_figure_from_key(const char *key);
+
+/* How many figures a requirement may name: the enum's, then every other
+ * number of the analysis (figures.h), from REQ_FIGURE_COUNT on. */
+#define MISSION_FIGURES_MAX 160
+int mission_figure_count(void);
 
 /* Loads the mission at path, opened as a file the game found (fileio.h);
  * data_dir resolves a start design given as a path under it. On failure

@@ -8,6 +8,7 @@
 #include "../physics/perf.h"
 #include "../physics/pilot.h"
 #include "../physics/stability.h"
+#include "figures.h"
 
 #define CLIMB_REACHED_M 10.0          /* within this of the height asked */
 #define CLIMB_PITCH_RAD (8.0 * M_PI / 180.0)
@@ -172,6 +173,9 @@ static double figure_of(const struct perf_figures *f,
 	case REQ_FIGURE_COUNT:
 		break;
 	}
+	if ((int)fig >= REQ_FIGURE_COUNT)
+		return analysis_figure_value((int)fig - REQ_FIGURE_COUNT, f, a,
+		    known, group);
 	*known = false;
 	return NAN;
 }
