@@ -233,7 +233,8 @@ check "mission check: min_changes proved for the ferry" 0 "min_changes 2: none o
 sed 's/"solution": \[/"min_changes": 2, "solution": [/' missions/01-stubby-wing.json >"$tmp/one-change.json"
 check "mission check: min_changes with a single change that passes is caught" 1 "warning: id 'stubby-wing'" "says its lesson needs 2 changes, but one passes: 'set wing span_m" -- mission check "$tmp/one-change.json"
 
-check "mission check: a solution that only puts back the file's values is a warning" 0 "warning: its solution only puts back 1 value of the design it starts from" "" -- mission check missions/08-tip-stall.json
+sed 's/"set wing span_m 3.2 --panel 2"$/"set wing span_m 3 --panel 2"/' missions/00-tutorial.json >"$tmp/restores.json"
+check "mission check: a solution that only puts back the file's values is a warning" 0 "warning: its solution only puts back 1 value of the design it starts from" "" -- mission check "$tmp/restores.json"
 
 # A student's design graded: the trainer as shipped against the stubby-wing
 # mission passes its numbers but not the rules (it changed nothing wrong),

@@ -842,14 +842,14 @@ static void test_the_rules_as_they_happen(void **state)
 	expect_output("Mission: outside what it allows: 'wing' may not be "
 	    "changed in this mission (its span_m was)");
 	assert_null(strstr(out.text, "mass_kg"));
-	assert_int_equal(run(s, "set gear drag_area_m2 0.1"), CMD_OK);
+	assert_int_equal(run(s, "set gear drag_area_m2 0.2"), CMD_OK);
 	expect_output("3 values were changed, and the budget is 2");
 	assert_int_equal(run(s, "undo"), CMD_OK);
 	assert_int_equal(run(s, "undo"), CMD_OK);
 	assert_int_equal(run(s, "undo"), CMD_OK);
 	expect_output("Mission: within what it allows again.");
 	/* Within the rules, a change says nothing of them. */
-	assert_int_equal(run(s, "set gear drag_area_m2 0.1"), CMD_OK);
+	assert_int_equal(run(s, "set gear drag_area_m2 0.2"), CMD_OK);
 	assert_null(strstr(out.text, "Mission:"));
 }
 

@@ -4,6 +4,7 @@
  * against figures worked out independently here; the allowed changes are
  * enforced.
  */
+#include <dirent.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -64,27 +65,41 @@ static void expect_bad(const char *rest, const char *want)
 		fail_msg("message '%s' lacks '%s'", err, want);
 }
 
+/* Every campaign mission loads, teaches one idea with where a book
+ * explains it, and gives a hint for each requirement; the campaign holds
+ * at least 20 of them, 8 declaring the changes their lesson needs (which
+ * `mission check` in `make test` proves). */
 static void test_shipped_missions_load(void **state)
 {
-	static const char *const files[] = { "00-tutorial.json",
-		"01-stubby-wing.json", "02-tail-heavy.json", "03-hot-and-high.json",
-		"04-roll-away.json", "05-draggy.json", "06-ferry.json",
-		"07-mach.json", "08-tip-stall.json", "09-small-wing.json",
-		"10-no-flaps.json" };
+	DIR *dir = opendir("missions");
+	const struct dirent *e;
+	int n = 0, trade_offs = 0;
 
 	(void)state;
-	for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
-		char path[256];
-		snprintf(path, sizeof path, "missions/%s", files[i]);
+	assert_non_null(dir);
+	while ((e = readdir(dir)) != NULL) {
+		char path[512];
+		size_t len = strlen(e->d_name);
+		if (len < 5 || strcmp(e->d_name + len - 5, ".json") != 0)
+			continue;
+		snprintf(path, sizeof path, "missions/%s", e->d_name);
 		if (!mission_load(path, test_data_dir(), &m, err, sizeof err))
 			fail_msg("%s", err);
 		assert_true(m.n_requirements > 0);
 		assert_true(m.n_solution > 0);
 		assert_true(m.n_briefing > 0);
-		assert_true(i > 0 || m.n_steps >= 8);     /* the tutorial's script */
+		if (strcmp(m.id, "tutorial") == 0)
+			assert_true(m.n_steps >= 8);     /* the tutorial's script */
+		if (strlen(m.reading) < 20)
+			fail_msg("%s: no reading", path);
 		for (int k = 0; k < m.n_requirements; k++)
 			assert_true(strlen(m.requirements[k].hint) > 10);
+		trade_offs += m.min_changes >= 2;
+		n++;
 	}
+	closedir(dir);
+	assert_true(n >= 20);
+	assert_true(trade_offs >= 8);
 }
 
 static void test_bad_missions(void **state)

@@ -862,6 +862,9 @@ static void report_modes(struct report *r, const struct perf_figures *f)
 		    "the roll rate follows the ailerons at once");
 		report_string(r, "roll_feel", "roll, felt", feel);
 	}
+	mode_value(r, m->spiral, "spiral_rate_per_s", "spiral, its rate (above "
+	    "0 a bank grows, below 0 it dies away)", m->spiral_root_per_s,
+	    Q_NUMBER, m->why_no_spiral);
 	mode_value(r, m->spiral && m->spiral_root_per_s < 0.0,
 	    "spiral_time_to_half_s", "spiral, time to half",
 	    m->spiral_time_to_half_s, Q_TIME, m->spiral ?

@@ -266,6 +266,7 @@ static enum qty qty_of_kind(enum figure_kind k)
 		[FK_SLOPE] = Q_SLOPE, [FK_ANGLE] = Q_ANGLE, [FK_FREQ] = Q_FREQ,
 		[FK_WING_LOADING] = Q_WING_LOADING,
 		[FK_POWER_LOADING] = Q_POWER_LOADING, [FK_MACH] = Q_MACH,
+		[FK_RATE] = Q_NUMBER,
 	};
 
 	return (int)k >= 0 && k < FK_KIND_COUNT ? q[k] : Q_NUMBER;
@@ -663,6 +664,7 @@ static enum cmd_status verb_list(struct session *s)
 		cJSON_AddStringToObject(o, "id", m->id);
 		cJSON_AddStringToObject(o, "title", m->title);
 		cJSON_AddStringToObject(o, "goal", m->goal);
+		cJSON_AddStringToObject(o, "reading", m->reading);
 		cJSON_AddStringToObject(o, "file", paths[i]);
 		cJSON_AddNumberToObject(o, "requirements", m->n_requirements);
 		cJSON_AddStringToObject(o, "state", e == NULL ? "not tried" :
@@ -685,6 +687,8 @@ static void say_briefing(struct session *s, const struct mission *m)
 		session_printf(s, "%s: %s", m->title, goal);
 		free(goal);
 	}
+	if (m->reading[0] != '\0')
+		session_printf(s, "To read: %s", m->reading);
 	for (int i = 0; i < m->n_story; i++)
 		report_tbd(s, m->story[i]);
 	for (int i = 0; i < m->n_briefing; i++)

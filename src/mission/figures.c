@@ -15,7 +15,7 @@ enum figure_needs {
 	NEEDS_FLAPS,
 	NEEDS_POSITIVE,         /* 0 where the airplane has none of it */
 	NEEDS_SHORT_PERIOD, NEEDS_PHUGOID, NEEDS_ROLL, NEEDS_DUTCH_ROLL,
-	NEEDS_SPIRAL_DYING, NEEDS_SPIRAL_GROWING
+	NEEDS_SPIRAL, NEEDS_SPIRAL_DYING, NEEDS_SPIRAL_GROWING
 };
 
 #define PF(field) offsetof(struct perf_figures, field)
@@ -119,6 +119,9 @@ static const struct row {
 	  PERF_FIG_MODES, PF(modes.phugoid_damping), 1, NEEDS_PHUGOID },
 	{ "roll_time_constant_s", "roll subsidence, time constant", FK_TIME,
 	  PERF_FIG_MODES, PF(modes.roll_time_constant_s), 1, NEEDS_ROLL },
+	{ "spiral_rate_per_s", "spiral, its rate (above 0 a bank grows)",
+	  FK_RATE, PERF_FIG_MODES, PF(modes.spiral_root_per_s), 1,
+	  NEEDS_SPIRAL },
 	{ "spiral_time_to_half_s", "spiral, time to half", FK_TIME,
 	  PERF_FIG_MODES, PF(modes.spiral_time_to_half_s), 1,
 	  NEEDS_SPIRAL_DYING },
@@ -209,6 +212,7 @@ void figure_kind_limits(enum figure_kind k, double *min, double *max,
 		[FK_WING_LOADING] = { 0.0, 1e5, "N/m2", "ten times an airliner's" },
 		[FK_POWER_LOADING] = { 0.0, 1e5, "W/kg", "far beyond any engine's" },
 		[FK_MACH] = { 0.0, 1.0, "", "the analysis stays below Mach 1" },
+		[FK_RATE] = { -100.0, 100.0, "1/s", "far beyond any airplane's" },
 	};
 
 	*min = limits[k].min;
@@ -242,6 +246,8 @@ static bool has(const struct row *r, const struct perf_figures *f,
 		return m->roll;
 	case NEEDS_DUTCH_ROLL:
 		return m->dutch_roll;
+	case NEEDS_SPIRAL:
+		return m->spiral;
 	case NEEDS_SPIRAL_DYING:
 		return m->spiral && m->spiral_root_per_s < 0.0;
 	case NEEDS_SPIRAL_GROWING:

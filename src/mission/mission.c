@@ -642,7 +642,8 @@ static bool read_mission(const cJSON *root, const char *name,
 {
 	static const char *const keys[] = { "format", "version", "id", "title",
 		"goal", "briefing", "story", "success", "design", "prepare",
-		"changes", "requirements", "solution", "steps", "min_changes" };
+		"changes", "requirements", "solution", "steps", "min_changes",
+		"reading" };
 	const cJSON *reqs, *item;
 	int i = 0;
 
@@ -650,7 +651,7 @@ static bool read_mission(const cJSON *root, const char *name,
 		return msg_fail(err, size, "must be a JSON object {...}");
 	if (!design_json_format(root, FORMAT_NAME, "a mission file",
 	    MISSION_FORMAT_VERSION, err, size) ||
-	    !design_json_known_keys(root, "", keys, 15, err, size) ||
+	    !design_json_known_keys(root, "", keys, 16, err, size) ||
 	    !design_json_string(root, "id", "", true, DESIGN_NAME_MAX, m->id,
 	    sizeof m->id, err, size) ||
 	    !design_json_string(root, "title", "", true, DESIGN_NAME_MAX,
@@ -659,6 +660,8 @@ static bool read_mission(const cJSON *root, const char *name,
 	    sizeof m->goal, err, size) ||
 	    !design_json_string(root, "success", "", false, 400, m->success,
 	    sizeof m->success, err, size) ||
+	    !design_json_string(root, "reading", "", false, 400, m->reading,
+	    sizeof m->reading, err, size) ||
 	    !read_lines(root, "briefing", true, m->briefing, &m->n_briefing, err,
 	    size) ||
 	    !read_lines(root, "story", false, m->story, &m->n_story, err, size))

@@ -106,6 +106,7 @@ struct mission {
 	char id[DESIGN_ID_SIZE];
 	char title[DESIGN_NAME_SIZE];
 	char goal[MISSION_LINE_SIZE];   /* what it teaches, in a sentence */
+	char reading[MISSION_LINE_SIZE];   /* where a book explains it, or "" */
 	int n_briefing, n_story;
 	char briefing[MISSION_LINES_MAX][MISSION_LINE_SIZE];
 	char story[MISSION_LINES_MAX][MISSION_LINE_SIZE];

@@ -52,7 +52,7 @@ wait_for "Enter on it asks why" "why stall"
 keys Escape
 wait_for "Esc closes the page, and he says which change to make" \
     "Make the outer wing panels longer"
-keys ':' 'set wing span_m 3 --panel 2' Enter
+keys ':' 'set wing span_m 3.2 --panel 2' Enter
 wait_for "the change made, he names ':view top'" "':view"
 close_page "Esc closes the change's page"
 keys ':' 'view top' Enter
