@@ -284,6 +284,10 @@ if grep -q "a link: give the folder itself" "$tmp/out"; then ok "a link to a dro
 sed 's/"login":[^,]*,/"login": "mallory",/' "$drop/$handed" >"$drop/mallory-tutorial-x.json"
 check "mission report grades the class again" 0 "passed, 2 attempts, FLAGGED" "" -- mission report "$drop"
 check "mission report --csv: a row per login, a column per mission" 0 '^login,tutorial$' "" -- mission report "$drop" --csv
+check "mission report --rank: a leaderboard by a requirement, best first" 0 "1\. [a-z_][a-z0-9_-]*  *2[0-9]\.[0-9] m/s" "" -- mission report "$drop" --rank stall
+check "mission report --rank --csv: mission, rank, login, requirement, value" 0 '^tutorial,1,[^,]*,stall,2[0-9]\.' "" -- mission report "$drop" --rank stall_speed_m_s --csv
+check "mission report --rank of a requirement no mission has is said" 1 "" "no mission in .* has a requirement 'glide'" -- mission report "$drop" --rank glide --csv
+check "mission report of a folder that is not there is said" 1 "" "rbt: $tmp/nowhere: no such folder" -- mission report "$tmp/nowhere"
 check "mission grade takes a hand-in, graded from its design" 0 ",tutorial,stall,27\.[0-9]*,,28,true," "" -- mission grade tutorial "$drop/$handed" --csv
 
 # Two sessions at once on one home: each submission is kept (the progress

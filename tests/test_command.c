@@ -976,6 +976,117 @@ static void test_one_truth_at_the_sessions_conditions(void **state)
 	assert_int_equal(run(s, "conditions altitude 3"), CMD_USAGE);
 }
 
+/* Predict, observe, explain: a step asks, `predict` answers it (a word of
+ * the wrong kind is refused and changes nothing), the figure as it was is
+ * kept with whether it had been shown, and `predict`, the debrief, the
+ * progress and a hand-in set it beside what happened. */
+static void test_predict_then_see(void **state)
+{
+	struct session *s = *state;
+	char drop[600], cmd[700];
+	cJSON *root, *list;
+	FILE *f;
+	static char text[65536];
+	size_t n;
+
+	assert_int_equal(run(s, "predict up"), CMD_ERROR);
+	expect_output("nothing to predict now");
+	assert_int_equal(run(s, "mission start stubby-wing"), CMD_OK);
+	expect_output("will the best glide, the best L/D, go up, down or stay "
+	    "the same?");
+	assert_int_equal(run(s, "predict 12"), CMD_USAGE);
+	expect_output("this step asks which way the best lift-to-drag ratio "
+	    "will move: 'predict up', 'predict down' or 'predict same'");
+	assert_int_equal(run(s, "predict"), CMD_OK);
+	expect_output("No predictions yet");
+	assert_int_equal(run(s, "predict down"), CMD_OK);
+	expect_output("Noted: the best lift-to-drag ratio will go down, from 9.5 "
+	    "now.");
+	expect_output("T.B.D.: Noted. Now make the outer panels longer");
+	assert_int_equal(run(s, "set wing span_m 3.5 --panel 2"), CMD_OK);
+	assert_int_equal(run(s, "predict"), CMD_OK);
+	expect_output("step 1  you said the best lift-to-drag ratio would go "
+	    "down, from 9.5; it is 13.2: it went up");
+	assert_int_equal(run(s, "predict --json"), CMD_OK);
+	root = cJSON_Parse(out.text);
+	list = cJSON_GetObjectItemCaseSensitive(root, "predictions");
+	assert_int_equal(cJSON_GetArraySize(list), 1);
+	assert_string_equal(cJSON_GetObjectItemCaseSensitive(
+	    cJSON_GetArrayItem(list, 0), "said")->valuestring, "down");
+	assert_true(cJSON_IsFalse(cJSON_GetObjectItemCaseSensitive(
+	    cJSON_GetArrayItem(list, 0), "right")));
+	assert_true(cJSON_IsFalse(cJSON_GetObjectItemCaseSensitive(
+	    cJSON_GetArrayItem(list, 0), "seen_before")));
+	cJSON_Delete(root);
+	assert_int_equal(run(s, "mission submit"), CMD_OK);
+	assert_int_equal(run(s, "mission progress"), CMD_OK);
+	expect_output("predicted 0 right of 1");
+	/* A number, after the figure was shown: noted as such, and the
+	 * debrief sets it beside the roll flown. */
+	assert_int_equal(run(s, "mission start hot-and-high"), CMD_OK);
+	assert_int_equal(run(s, "mission requirements"), CMD_OK);
+	assert_int_equal(run(s, "predict up"), CMD_USAGE);
+	expect_output("this step asks what the takeoff ground roll will be: "
+	    "'predict NUMBER', in m");
+	assert_int_equal(run(s, "predict 1100"), CMD_OK);
+	expect_output("Noted: the takeoff ground roll will be 1100 m, within "
+	    "15 %.");
+	assert_int_equal(run(s, "fly"), CMD_OK);
+	assert_int_equal(run(s, "throttle 100"), CMD_OK);
+	assert_int_equal(run(s, "until liftoff"), CMD_OK);
+	assert_int_equal(run(s, "debrief"), CMD_OK);
+	expect_output("Your predictions, beside what happened:\n  step 1  you "
+	    "said the takeoff ground roll would be 1100 m, within 15 % (after it "
+	    "was shown); it rolled 1172 m: within it, as you said");
+	assert_int_equal(run(s, "abort"), CMD_OK);
+	snprintf(drop, sizeof drop, "%s/drop", test_dir);
+	snprintf(cmd, sizeof cmd, "mission handin --setup %s", drop);
+	assert_int_equal(run(s, cmd), CMD_OK);
+	snprintf(cmd, sizeof cmd, "mission handin %s", drop);
+	assert_int_equal(run(s, cmd), CMD_OK);
+	snprintf(cmd, sizeof cmd, "cat %s/*-hot-and-high-*.json", drop);
+	f = popen(cmd, "r");
+	assert_non_null(f);
+	n = fread(text, 1, sizeof text - 1, f);
+	text[n] = '\0';
+	pclose(f);
+	root = cJSON_Parse(text);
+	list = cJSON_GetObjectItemCaseSensitive(root, "predictions");
+	assert_int_equal(cJSON_GetArraySize(list), 1);
+	assert_true(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(
+	    cJSON_GetArrayItem(list, 0), "seen_before")));
+	assert_true(fabs(cJSON_GetObjectItemCaseSensitive(cJSON_GetArrayItem(
+	    list, 0), "said")->valuedouble - 1100.0) < 1e-9);
+	cJSON_Delete(root);
+	snprintf(cmd, sizeof cmd, "mission report %s", drop);
+	assert_int_equal(run(s, cmd), CMD_OK);
+	expect_output("predicted 1 right of 1");
+}
+
+/* What a step says of the figures is true: hot-and-high's prediction
+ * gives the sea-level roll of its start, and it is that. */
+static void test_a_step_says_true_figures(void **state)
+{
+	struct session *s = *state;
+	const struct mission *m;
+	const char *at;
+	char line[96];
+	int said = 0;
+
+	assert_int_equal(run(s, "mission start hot-and-high"), CMD_OK);
+	m = session_mission(s);
+	assert_non_null(m);
+	at = strstr(m->steps[0].say, "rolls ");
+	assert_non_null(at);
+	assert_int_equal(sscanf(at, "rolls %d m", &said), 1);
+	assert_int_equal(run(s, "conditions field 0"), CMD_OK);
+	assert_int_equal(run(s, "conditions isa-dt 0"), CMD_OK);
+	assert_int_equal(run(s, "why takeoff"), CMD_OK);
+	snprintf(line, sizeof line, "takeoff ground roll              %d m",
+	    said);
+	expect_output(line);
+}
+
 /* Every number `analyze --json` gives (but the conditions it is at) can
  * be a requirement, and a requirement on it judges the same number at the
  * same conditions, for each starter: one table of keys, one value. */
@@ -1435,6 +1546,10 @@ int main(void)
 		    test_one_truth_at_the_sessions_conditions, setup, teardown),
 		cmocka_unit_test_setup_teardown(
 		    test_every_analysis_figure_is_a_requirement, setup, teardown),
+		cmocka_unit_test_setup_teardown(test_a_step_says_true_figures,
+		    setup, teardown),
+		cmocka_unit_test_setup_teardown(test_predict_then_see,
+		    setup_own_missions, teardown_own_missions),
 		cmocka_unit_test_setup_teardown(
 		    test_the_flown_climb_is_the_steady_one, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_the_rules_as_they_happen, setup,

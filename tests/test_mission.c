@@ -166,6 +166,30 @@ static void test_bad_missions(void **state)
 	expect_bad("\"requirements\": [{\"id\": \"a\", \"figure\": \"mass_kg\", "
 	    "\"at_most\": 1}], \"steps\": [{\"until\": \"liftoff\"}]}",
 	    "steps[0].say: missing");
+	/* A step that asks for a prediction says what, of which kind, and
+	 * waits for it; only such a step waits for "predicted". */
+	expect_bad("\"requirements\": [{\"id\": \"a\", \"figure\": \"mass_kg\", "
+	    "\"at_most\": 1}], \"steps\": [{\"say\": \"hi\", \"until\": "
+	    "\"predicted\", \"predict\": {\"figure\": \"best_ld\", \"kind\": "
+	    "\"guess\"}}]}", "steps[0].predict.kind: must be \"direction\"");
+	expect_bad("\"requirements\": [{\"id\": \"a\", \"figure\": \"mass_kg\", "
+	    "\"at_most\": 1}], \"steps\": [{\"say\": \"hi\", \"until\": "
+	    "\"predicted\", \"predict\": {\"figure\": \"climb_time_s\", "
+	    "\"kind\": \"value\"}}]}", "steps[0].predict.figure: 'climb_time_s' is "
+	    "not a figure the analysis gives");
+	expect_bad("\"requirements\": [{\"id\": \"a\", \"figure\": \"mass_kg\", "
+	    "\"at_most\": 1}], \"steps\": [{\"say\": \"hi\", \"until\": "
+	    "\"liftoff\", \"predict\": {\"figure\": \"best_ld\", \"kind\": "
+	    "\"direction\"}}]}", "steps[0]: a step that asks for a prediction "
+	    "waits until \"predicted\"");
+	expect_bad("\"requirements\": [{\"id\": \"a\", \"figure\": \"mass_kg\", "
+	    "\"at_most\": 1}], \"steps\": [{\"say\": \"hi\", \"until\": "
+	    "\"predicted\"}]}", "a step that asks for a prediction waits");
+	expect_bad("\"requirements\": [{\"id\": \"a\", \"figure\": \"mass_kg\", "
+	    "\"at_most\": 1}], \"steps\": [{\"say\": \"hi\", \"until\": "
+	    "\"predicted\", \"predict\": {\"figure\": \"best_ld\", \"kind\": "
+	    "\"direction\", \"tolerance\": 0.1}}]}", "steps[0].predict.tolerance: "
+	    "only a \"value\" has one");
 	expect_bad("\"requirements\": [{\"id\": \"a\", \"figure\": \"mass_kg\", "
 	    "\"at_most\": 1}], \"solutoin\": []}",
 	    "solutoin: unknown field; did you mean 'solution'?");
@@ -687,8 +711,15 @@ static void test_progress(void **state)
 		    "\"missions\": {\"a\": {\"submits\": 1.5}}}";
 		assert_false(progress_parse("p.json", bad, strlen(bad), &back, err,
 		    sizeof err));
-		assert_non_null(strstr(err, "p.json: missions.a: submits and "
-		    "best_met must be whole numbers"));
+		assert_non_null(strstr(err, "p.json: missions.a: submits, "
+		    "best_met, predictions and predictions_right must be whole "
+		    "numbers"));
+		bad = "{\"format\": \"rbt-progress\", \"version\": 1, "
+		    "\"missions\": {\"a\": {\"predictions\": 1, "
+		    "\"predictions_right\": 2}}}";
+		assert_false(progress_parse("p.json", bad, strlen(bad), &back, err,
+		    sizeof err));
+		assert_non_null(strstr(err, "(no more right than made)"));
 		bad = "{\"format\": \"rbt-progress\", \"version\": 1, "
 		    "\"missions\": {\"Not An Id\": {}}}";
 		assert_false(progress_parse("p.json", bad, strlen(bad), &back, err,

@@ -24,6 +24,7 @@
 #include "../physics/stability.h"
 #include "commands.h"
 #include "../mission/derivatives.h"
+#include "../mission/require.h"
 #include "flightrun.h"
 #include "../physics/pilot.h"
 #include "report.h"
@@ -290,6 +291,25 @@ void cmd_conditions_airplane(struct session *s, const struct design *d,
 	/* Another design than the one the mass was asked for may not take it
 	 * (its parts heavier): then its own, as the header says. */
 	cmd_load_mass(s, d, a, session_conditions(s)->mass, true);
+}
+
+double cmd_figure_now(struct session *s, const struct design *d,
+    enum req_figure f)
+{
+	static struct perf_figures figs;
+	const struct clmax_table *t = session_clmax(s, NULL);
+	struct airplane_def a;
+	struct perf_conditions pc;
+	char err[256];
+
+	if (d == NULL || t == NULL || !design_to_airplane(d, &a, NULL, err,
+	    sizeof err))
+		return NAN;
+	cmd_conditions_airplane(s, d, &a);
+	cmd_conditions_for(s, d, &pc);
+	if (perf_figures(&a, t, &pc, &figs) != PHYS_OK)
+		return NAN;
+	return mission_figure_value(f, &figs, &a);
 }
 
 /* Words for the mass the figures are at: "1157 kg (its maximum takeoff

@@ -156,6 +156,12 @@ static void say_key_figures(struct session *s, const struct design *d)
 	}
 	report_end(r);       /* nothing in it: it only lent its units */
 	session_printf(s, "%s", line);
+	{
+		static const char *const shown[] = { "mass_kg", "static_margin",
+			"stall_speed_m_s", "best_ld", "takeoff_ground_roll_m" };
+		for (size_t i = 0; i < (f.trimmable ? 5u : 2u); i++)
+			session_note_shown(s, shown[i]);
+	}
 }
 
 /* The figures of d, or false when it is not an airplane that trims. */

@@ -831,6 +831,28 @@ static void predicted_against_flown(struct session *s, struct report *rep,
 	    r->liftoff_seen ? best_climb_flown(r) : NAN });
 }
 
+/* The player's predictions beside what happened: the takeoff roll as
+ * flown, any other figure as the analysis has it for the design flown. */
+static void your_predictions(struct session *s, struct report *rep,
+    const struct flight_run *r)
+{
+	char label[32], line[800];
+
+	if (session_prediction_count(s) == 0)
+		return;
+	report_group(rep, NULL, "Your predictions, beside what happened");
+	for (int i = 0; i < session_prediction_count(s); i++) {
+		const struct prediction *p = session_prediction(s, i);
+		bool flown = p->figure == REQ_TAKEOFF_ROLL && r->liftoff_seen;
+		double now = flown ? r->liftoff_x_m : cmd_figure_now(s, &r->design,
+		    (enum req_figure)p->figure);
+		snprintf(label, sizeof label, "step %d", p->step + 1);
+		cmd_prediction_words(s, p, now, flown ? "it rolled" :
+		    "the analysis gives", line, sizeof line);
+		report_note(rep, label, line);
+	}
+}
+
 /* T.B.D. on the first requirement of the mission not met, if any. */
 static void say_mission_hint(struct session *s)
 {
@@ -906,6 +928,7 @@ enum cmd_status cmd_debrief(struct session *s, const struct cmd_call *c)
 	report_value(rep, "distance_m", "distance from the start",
 	    hypot(st->x_m, st->y_m), Q_DISTANCE);
 	predicted_against_flown(s, rep, r);
+	your_predictions(s, rep, r);
 	if (st->end == FLIGHT_CRASHED || st->end == FLIGHT_OVERSTRESSED) {
 		char cause[400];
 		/* The cause is the flight's, said above; without one, the

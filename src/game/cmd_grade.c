@@ -95,6 +95,8 @@ struct graded {
 	 * owner and this rbt. */
 	bool handin;
 	char stated_login[64], version[32], mission[DESIGN_ID_SIZE];
+	int predictions, predictions_right;   /* what it says the student
+	                                       * predicted (`predict`) */
 };
 
 static void judge(const struct mission *m, const struct clmax_table *t,
@@ -135,6 +137,12 @@ static bool load_design_or_handin(const char *path, enum fileio_origin origin,
 	if (cJSON_IsString(v = cJSON_GetObjectItemCaseSensitive(root,
 	    "mission")))
 		snprintf(g->mission, sizeof g->mission, "%s", v->valuestring);
+	cJSON_ArrayForEach(v, cJSON_GetObjectItemCaseSensitive(root,
+	    "predictions")) {
+		g->predictions++;
+		g->predictions_right += cJSON_IsTrue(
+		    cJSON_GetObjectItemCaseSensitive(v, "right"));
+	}
 	inner = cJSON_GetObjectItemCaseSensitive(root, "design");
 	if (!cJSON_IsObject(inner) || (design = cJSON_Print(inner)) == NULL) {
 		cJSON_Delete(root);
@@ -532,6 +540,7 @@ static char *handin_text(struct session *s, const struct mission *m,
 	flight = flight_record(s, m);
 	cJSON_AddItemToObject(root, "flight", flight != NULL ? flight :
 	    cJSON_CreateNull());
+	cJSON_AddItemToObject(root, "predictions", cmd_predictions_json(s));
 	free(design);
 	text = cJSON_Print(root);
 	cJSON_Delete(root);
@@ -611,6 +620,7 @@ struct attempt_sum {
 	double best[MISSION_REQUIREMENTS_MAX];   /* each requirement's best */
 	bool flagged;           /* a hand-in whose stated login or rbt
 	                         * version is not what it should be */
+	int predictions, predictions_right;   /* the latest hand-in's */
 };
 
 struct class_report {
@@ -694,6 +704,8 @@ static void add_attempt(struct class_report *c, int st, int mi,
 
 	a->attempts++;
 	a->passed |= passed(m, g);
+	a->predictions = g->predictions;
+	a->predictions_right = g->predictions_right;
 	a->flagged |= strcmp(g->stated_login, c->students[st]) != 0 ||
 	    strcmp(g->version, RBT_VERSION) != 0;
 	if (g->met > a->best_met)
@@ -759,6 +771,9 @@ static cJSON *class_json(const struct class_report *c)
 			cJSON_AddBoolToObject(o, "passed", a->passed);
 			cJSON_AddNumberToObject(o, "best_met", a->best_met);
 			cJSON_AddBoolToObject(o, "flagged", a->flagged);
+			cJSON_AddNumberToObject(o, "predictions", a->predictions);
+			cJSON_AddNumberToObject(o, "predictions_right",
+			    a->predictions_right);
 			best = cJSON_AddObjectToObject(o, "best");
 			for (int q = 0; q < m->n_requirements; q++)
 				cJSON_AddItemToObject(best, m->requirements[q].id,
@@ -785,6 +800,11 @@ static void report_class_text(struct report *r, const struct class_report *c)
 			snprintf(line, sizeof line, "%s; at best %d of %d met",
 			    sum_words(m, a, words, sizeof words), a->best_met,
 			    m->n_requirements);
+			if (a->predictions > 0) {
+				n = strlen(line);
+				snprintf(line + n, sizeof line - n, "; predicted %d right "
+				    "of %d", a->predictions_right, a->predictions);
+			}
 			for (int q = 0; q < m->n_requirements; q++) {
 				if (!isfinite(a->best[q]))
 					continue;
@@ -799,6 +819,107 @@ static void report_class_text(struct report *r, const struct class_report *c)
 	}
 }
 
+/* The requirement of m that key names (its id or its figure), or -1. */
+static int requirement_named(const struct mission *m, const char *key)
+{
+	for (int q = 0; q < m->n_requirements; q++)
+		if (strcmp(m->requirements[q].id, key) == 0 ||
+		    strcmp(mission_figure_key(m->requirements[q].figure), key) == 0)
+			return q;
+	return -1;
+}
+
+/* Mission mi's students with a value of requirement q, best first, into
+ * order; how many. */
+static int ranked(const struct class_report *c, int mi, int q, int *order)
+{
+	const struct requirement *rq = &c->missions[mi]->requirements[q];
+	int n = 0;
+
+	for (int i = 0; i < c->n_students; i++) {
+		double v = c->sums[i][mi].best[q];
+		int k;
+		if (c->sums[i][mi].attempts == 0 || !isfinite(v))
+			continue;
+		/* Insertion: the class is small, and ties keep login order. */
+		for (k = n; k > 0; k--) {
+			double w = c->sums[order[k - 1]][mi].best[q];
+			if (better(rq, w, v) == w)
+				break;
+			order[k] = order[k - 1];
+		}
+		order[k] = i;
+		n++;
+	}
+	return n;
+}
+
+/* `--rank KEY`: a leaderboard per mission that has the requirement, as
+ * text and JSON, or CSV rows (mission, rank, login, requirement, value in
+ * SI); false when no mission has it. */
+static bool report_ranking(struct session *s, struct report *r,
+    const struct class_report *c, const char *key)
+{
+	static int order[REPORT_STUDENTS_MAX];
+	cJSON *list = cJSON_CreateArray();
+	char label[96], v[64], row[1024];
+	bool any = false;
+
+	for (int mi = 0; mi < c->n_missions; mi++) {
+		const struct mission *m = c->missions[mi];
+		int q = requirement_named(m, key), n;
+		cJSON *o, *rows;
+		if (q < 0)
+			continue;
+		if (r == NULL && !any)
+			session_put_data(s, "mission,rank,login,requirement,value");
+		any = true;
+		n = ranked(c, mi, q, order);
+		o = cJSON_CreateObject();
+		cJSON_AddStringToObject(o, "mission", m->id);
+		cJSON_AddStringToObject(o, "requirement", m->requirements[q].id);
+		rows = cJSON_AddArrayToObject(o, "students");
+		if (r != NULL) {
+			snprintf(row, sizeof row, "%s, ranked by %s (%s), best first",
+			    m->id, m->requirements[q].id,
+			    mission_figure_label(m->requirements[q].figure));
+			report_group(r, NULL, row);
+		}
+		for (int k = 0; k < n; k++) {
+			double best = c->sums[order[k]][mi].best[q];
+			cJSON *e = cJSON_CreateObject();
+			cJSON_AddNumberToObject(e, "rank", k + 1);
+			cJSON_AddStringToObject(e, "login", c->students[order[k]]);
+			cJSON_AddNumberToObject(e, "value", best);
+			cJSON_AddItemToArray(rows, e);
+			if (r != NULL) {
+				snprintf(label, sizeof label, "%d. %s", k + 1,
+				    c->students[order[k]]);
+				cmd_requirement_value(r, &m->requirements[q], best, v,
+				    sizeof v);
+				report_note(r, label, v);
+				continue;
+			}
+			row[0] = '\0';
+			csv_text(row, sizeof row, m->id);
+			snprintf(row + strlen(row), sizeof row - strlen(row), ",%d,",
+			    k + 1);
+			csv_text(row, sizeof row, c->students[order[k]]);
+			csv_comma(row, sizeof row);
+			csv_text(row, sizeof row, m->requirements[q].id);
+			snprintf(row + strlen(row), sizeof row - strlen(row), ",%.17g",
+			    best);
+			session_put_data(s, row);
+		}
+		cJSON_AddItemToArray(list, o);
+	}
+	if (r != NULL)
+		report_json(r, "ranking", list);
+	else
+		cJSON_Delete(list);
+	return any;
+}
+
 enum cmd_status cmd_mission_report(struct session *s, const struct cmd_call *c,
     const char *dir)
 {
@@ -809,6 +930,7 @@ enum cmd_status cmd_mission_report(struct session *s, const struct cmd_call *c,
 	const char *note, *base = strrchr(dir, '/');
 	char copies[4096], sub[600], err[4200], copy[4600], title[4200];
 	bool csv = cmd_given(c, "csv"), json = session_json(s);
+	const char *rank = cmd_text(c, "rank");
 	struct report *r = NULL;
 
 	if ((t = session_clmax(s, &note)) == NULL) {
@@ -820,6 +942,14 @@ enum cmd_status cmd_mission_report(struct session *s, const struct cmd_call *c,
 		session_errorf(s, "mission report answers in --csv or --json, not "
 		    "both");
 		return CMD_USAGE;
+	}
+	{
+		struct stat st;
+		if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
+			session_errorf(s, "%s: %s", dir, stat(dir, &st) != 0 ?
+			    "no such folder" : "not a folder: give the drop folder");
+			return CMD_ERROR;
+		}
 	}
 	/* The teacher's own copies, one folder per drop folder. */
 	snprintf(sub, sizeof sub, "collected/%s", base != NULL && base[1] ?
@@ -863,6 +993,14 @@ enum cmd_status cmd_mission_report(struct session *s, const struct cmd_call *c,
 	}
 	for (int i = 0; i < files.n; i++)
 		free(files.path[i]);
+	if (csv && rank != NULL) {
+		if (!report_ranking(s, NULL, &cr, rank)) {
+			session_errorf(s, "no mission in %s has a requirement '%s' (its "
+			    "id or its figure)", dir, rank);
+			return CMD_ERROR;
+		}
+		return cr.refused > 0 ? CMD_ERROR : CMD_OK;
+	}
 	if (csv) {
 		report_class_csv(s, &cr);
 		return cr.refused > 0 ? CMD_ERROR : CMD_OK;
@@ -877,6 +1015,9 @@ enum cmd_status cmd_mission_report(struct session *s, const struct cmd_call *c,
 	report_string(r, "rbt_version", "rbt version", RBT_VERSION);
 	report_class_text(r, &cr);
 	report_json(r, "students", class_json(&cr));
+	if (rank != NULL && !report_ranking(s, r, &cr, rank))
+		report_warning(r, "no mission here has a requirement '%s' (its id "
+		    "or its figure) to rank by", rank);
 	report_end(r);
 	return cr.refused > 0 ? CMD_ERROR : CMD_OK;
 }

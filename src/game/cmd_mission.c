@@ -273,7 +273,7 @@ static enum qty qty_of_kind(enum figure_kind k)
 }
 
 /* The units a figure is said in. */
-static enum qty qty_of(enum req_figure f)
+enum qty cmd_figure_qty(enum req_figure f)
 {
 	switch (f) {
 	case REQ_STALL_SPEED:
@@ -325,7 +325,7 @@ static enum qty qty_of(enum req_figure f)
 void cmd_requirement_value(const struct report *r,
     const struct requirement *q, double v, char *buf, size_t size)
 {
-	report_format(r, v, qty_of(q->figure), buf, size);
+	report_format(r, v, cmd_figure_qty(q->figure), buf, size);
 }
 
 void cmd_requirement_bound(const struct report *r,
@@ -333,8 +333,8 @@ void cmd_requirement_bound(const struct report *r,
 {
 	char a[64], b[64];
 
-	report_format(r, q->value, qty_of(q->figure), a, sizeof a);
-	report_format(r, q->value2, qty_of(q->figure), b, sizeof b);
+	report_format(r, q->value, cmd_figure_qty(q->figure), a, sizeof a);
+	report_format(r, q->value2, cmd_figure_qty(q->figure), b, sizeof b);
 	if (q->compare == REQ_BETWEEN)
 		snprintf(buf, size, "between %s and %s", a, b);
 	else
@@ -377,7 +377,7 @@ static void say_near_miss(const struct report *r,
 	double near = q->compare == REQ_BETWEEN && fabs(v - q->value2) <
 	    fabs(v - q->value) ? q->value2 : q->value;
 
-	report_format(r, near, qty_of(q->figure), limit, sizeof limit);
+	report_format(r, near, cmd_figure_qty(q->figure), limit, sizeof limit);
 	if (strcmp(limit, value) == 0)
 		snprintf(value + strlen(value), size - strlen(value), ", just %s",
 		    v < near ? "under" : "over");
@@ -453,7 +453,8 @@ static int report_requirements(struct session *s, struct report *r,
 		cJSON *o = cJSON_CreateObject();
 		cmd_requirement_bound(r, q, bound, sizeof bound);
 		if (res[i].known) {
-			report_format(r, res[i].value, qty_of(q->figure), value,
+			session_note_shown(s, mission_figure_key(q->figure));
+			report_format(r, res[i].value, cmd_figure_qty(q->figure), value,
 			    sizeof value);
 			if (!res[i].met)
 				say_near_miss(r, q, res[i].value, value, sizeof value);
@@ -603,6 +604,16 @@ static void keep_submission(struct session *s, const struct mission *m,
 		return;
 	}
 	progress_record(&p, m->id, met, passed);
+	{
+		int right = 0;
+		for (int i = 0; i < session_prediction_count(s); i++) {
+			const struct prediction *q = session_prediction(s, i);
+			right += cmd_prediction_right(s, q, cmd_figure_now(s,
+			    session_design(s), (enum req_figure)q->figure));
+		}
+		progress_note_predictions(&p, m->id, session_prediction_count(s),
+		    right);
+	}
 	if (!progress_save(file, &p, err, sizeof err))
 		session_errorf(s, "the progress was not saved: %s", err);
 	progress_unlock(lock);
@@ -1367,7 +1378,7 @@ static enum cmd_status verb_progress(struct session *s)
 	static struct progress p;
 	struct report *r;
 	cJSON *list;
-	char err[4400], line[128];
+	char err[4400], line[192];
 	bool ok;
 
 	load_progress(&p, &ok, err, sizeof err);
@@ -1386,11 +1397,18 @@ static enum cmd_status verb_progress(struct session *s)
 		    "not passed yet", p.missions[i].submits,
 		    p.missions[i].submits == 1 ? "" : "s", p.missions[i].best_met,
 		    p.missions[i].best_met == 1 ? "" : "s");
+		if (p.missions[i].predictions > 0)
+			snprintf(line + strlen(line), sizeof line - strlen(line),
+			    "; predicted %d right of %d", p.missions[i].predictions_right,
+			    p.missions[i].predictions);
 		report_note(r, p.missions[i].id, line);
 		cJSON_AddStringToObject(o, "id", p.missions[i].id);
 		cJSON_AddBoolToObject(o, "passed", p.missions[i].passed);
 		cJSON_AddNumberToObject(o, "submissions", p.missions[i].submits);
 		cJSON_AddNumberToObject(o, "best_met", p.missions[i].best_met);
+		cJSON_AddNumberToObject(o, "predictions", p.missions[i].predictions);
+		cJSON_AddNumberToObject(o, "predictions_right",
+		    p.missions[i].predictions_right);
 		cJSON_AddItemToArray(list, o);
 	}
 	report_json(r, "missions", list);

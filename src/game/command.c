@@ -96,6 +96,9 @@ static const struct cmd_option mission_options[] = {
 	  "the class's drop folder (mode 1733: students add, none lists)" },
 	{ "group", "GROUP", true, 0, 0, "", "for 'mission handin --setup': "
 	  "only this group may hand in (mode 3730)" },
+	{ "rank", "REQUIREMENT", true, 0, 0, "", "for 'mission report': each "
+	  "mission's students in order of their best value of this requirement "
+	  "(its id or its figure), best first: a leaderboard" },
 	{ NULL, NULL, false, 0, 0, NULL, NULL },
 };
 
@@ -315,6 +318,15 @@ static const struct cmd_entry table[] = {
 	  "column per mission).",
 	  1, CMD_ARGS_MAX - 1, cmd_mission, mission_options, CMD_ARG_NONE,
 	  CMD_ARG_NONE, "missions" },
+	{ "predict", "[up|down|same|NUMBER]",
+	  "say what a change will do, before seeing it",
+	  "Answers a mission step that asks for a prediction: which way a "
+	  "figure will move (up, down or same), or what it will be (a number, "
+	  "in your units). It is kept with the figure as it was and whether it "
+	  "had been shown since the step began; 'predict' alone sets each "
+	  "prediction beside the figure now, and the debrief, your progress and "
+	  "a hand-in keep them.",
+	  0, 1, cmd_predict, NULL, CMD_ARG_NONE, CMD_ARG_NONE, "missions" },
 	{ "figures", "[GROUP]",
 	  "the open design's figures",
 	  "Every performance figure of the open design, or one group: mass, "

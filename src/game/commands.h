@@ -8,6 +8,8 @@
 #include <stdbool.h>
 
 #include "command.h"
+#include "report.h"
+#include "../mission/mission.h"
 #include "../model/fileio.h"
 
 struct airplane_def;
@@ -96,6 +98,24 @@ void cmd_conditions_from_mission(struct session *s, const struct mission *m);
  * from a field at 1600 m, ISA +20 K"); why its figure (res, not known)
  * cannot be found for d. */
 struct mission *cmd_mission_find(struct session *s, const char *which);
+/* cmd_predict.c: `predict`; whether prediction p came true with the
+ * figure now (SI), and in words ("you said the best lift-to-drag ratio
+ * would go up, from 11.2; it is 12.9: as you said", now_is naming where
+ * now came from); the session's predictions as JSON. */
+enum cmd_status cmd_predict(struct session *s, const struct cmd_call *c);
+bool cmd_prediction_right(struct session *s, const struct prediction *p,
+    double now);
+void cmd_prediction_words(struct session *s, const struct prediction *p,
+    double now, const char *now_is, char *buf, size_t size);
+struct cJSON *cmd_predictions_json(struct session *s);
+
+/* The units figure f is said in. */
+enum qty cmd_figure_qty(enum req_figure f);
+/* Figure f of design d at the session's conditions (its mass, field, day
+ * and cruise, as every figure command has them); NAN when it cannot be
+ * found. */
+double cmd_figure_now(struct session *s, const struct design *d,
+    enum req_figure f);
 void cmd_requirement_bound(const struct report *r,
     const struct requirement *q, char *buf, size_t size);
 /* A value of q's figure as the report writes it ("27.4 m/s"). */

@@ -474,9 +474,10 @@ void report_value(struct report *r, const char *key, const char *label,
 
 	format_value(r, si, q, buf, sizeof buf);
 	add_pair(r, label, buf);
-	if (isfinite(si))
+	if (isfinite(si)) {
 		cJSON_AddNumberToObject(r->group, key, si);
-	else
+		session_note_shown(r->s, key);
+	} else
 		cJSON_AddNullToObject(r->group, key);
 }
 

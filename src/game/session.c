@@ -19,6 +19,7 @@
 
 #define UNDO_MAX 32
 #define FAILED_LOADS_MAX 16
+#define SESSION_SHOWN_MAX 64          /* figures noted as shown per step */
 
 /* A design being edited: where it came from, whether it has unsaved
  * changes, and its undo and redo steps (oldest first). */
@@ -75,6 +76,11 @@ struct session {
 	struct flight_run *flight;    /* the flight being flown, or NULL */
 	struct mission *mission;      /* the mission being played, or NULL */
 	int step;                     /* its scripted step now */
+	struct prediction predictions[SESSION_PREDICTIONS_MAX];
+	int n_predictions;
+	/* The figures shown since the step began, by key. */
+	char shown[SESSION_SHOWN_MAX][64];
+	int n_shown;
 	/* Files that failed to load: never written over. */
 	char *failed_loads[FAILED_LOADS_MAX];
 	int n_failed_loads;
@@ -175,6 +181,7 @@ static bool step_done(const struct mission_step *st,
 		{ "stall_warning", EVENT_STALL_WARNING },
 		{ "flight_over", EVENT_FLIGHT_OVER },
 		{ "passed", EVENT_MISSION_PASSED },
+		{ "predicted", EVENT_PREDICTED },
 	};
 
 	if (strncmp(st->until, "command ", 8) == 0)
@@ -203,6 +210,7 @@ static void advance_step(struct session *s, enum session_event_kind kind,
 	    !step_done(&m->steps[s->step], kind, text))
 		return;
 	s->step++;
+	s->n_shown = 0;
 	if (s->step < m->n_steps)
 		report_tbd(s, step_line(s, &m->steps[s->step]));
 	else
@@ -827,6 +835,8 @@ void session_set_mission(struct session *s, struct mission *m)
 		free(s->mission);
 	s->mission = m;
 	s->step = 0;
+	s->n_shown = 0;
+	s->n_predictions = 0;
 	if (m != NULL && m->n_steps > 0)
 		report_tbd(s, step_line(s, &m->steps[0]));
 }
@@ -834,6 +844,42 @@ void session_set_mission(struct session *s, struct mission *m)
 int session_mission_step(const struct session *s)
 {
 	return s->step;
+}
+
+int session_prediction_count(const struct session *s)
+{
+	return s->n_predictions;
+}
+
+const struct prediction *session_prediction(const struct session *s, int i)
+{
+	return i >= 0 && i < s->n_predictions ? &s->predictions[i] : NULL;
+}
+
+void session_add_prediction(struct session *s, const struct prediction *p)
+{
+	if (s->n_predictions == SESSION_PREDICTIONS_MAX) {
+		memmove(s->predictions, s->predictions + 1,
+		    (SESSION_PREDICTIONS_MAX - 1) * sizeof s->predictions[0]);
+		s->n_predictions--;
+	}
+	s->predictions[s->n_predictions++] = *p;
+}
+
+void session_note_shown(struct session *s, const char *key)
+{
+	if (s == NULL || key == NULL || session_was_shown(s, key) ||
+	    s->n_shown == SESSION_SHOWN_MAX)
+		return;
+	snprintf(s->shown[s->n_shown++], sizeof s->shown[0], "%s", key);
+}
+
+bool session_was_shown(const struct session *s, const char *key)
+{
+	for (int i = 0; i < s->n_shown; i++)
+		if (strcmp(s->shown[i], key) == 0)
+			return true;
+	return false;
 }
 
 void session_note(struct session *s, const char *text)

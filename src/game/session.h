@@ -45,6 +45,7 @@ enum session_event_kind {
 	EVENT_GROUND,           /* the wheels: a skim, a bounce, rolling, a
 	                         * roll faster than flying speed */
 	EVENT_OVERSPEED,        /* the flaps out above VFE, or beyond VMO */
+	EVENT_PREDICTED,        /* a step's question answered with predict */
 	EVENT_KIND_COUNT
 };
 
@@ -180,6 +181,33 @@ struct mission;
 const struct mission *session_mission(const struct session *s);
 void session_set_mission(struct session *s, struct mission *m);
 int session_mission_step(const struct session *s);
+
+/* A prediction the player made with `predict` for a mission's step: what
+ * was said, the figure as it was then (SI), and whether the figure had
+ * been shown since the step began (a guess made after seeing it is not a
+ * prediction). */
+#define SESSION_PREDICTIONS_MAX 16
+struct prediction {
+	int step;                 /* the mission's step, from 0 */
+	int figure;               /* enum req_figure */
+	bool value;               /* a number; false: a direction */
+	int direction;            /* +1 up, -1 down, 0 the same */
+	double guess;             /* SI, for a number */
+	double tolerance;         /* a share of the outcome, for a number */
+	double before;            /* SI, NAN when it could not be found */
+	bool seen;                /* shown since the step began */
+	long long at;             /* when, seconds since 1970 */
+};
+/* The open mission's predictions, oldest first. */
+int session_prediction_count(const struct session *s);
+const struct prediction *session_prediction(const struct session *s, int i);
+/* Keeps p (the oldest dropped when full). */
+void session_add_prediction(struct session *s, const struct prediction *p);
+
+/* That the figure of key (as `analyze --json` names it) was shown to the
+ * player, and whether it was since the mission's step began. */
+void session_note_shown(struct session *s, const char *key);
+bool session_was_shown(const struct session *s, const char *key);
 
 /* The flight being flown (NULL before the first `fly`); setting one frees
  * the last. The session owns it. */

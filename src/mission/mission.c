@@ -161,7 +161,8 @@ bool mission_command_allowed(const char *name)
 }
 
 static const char *const step_events[] = { "design_changed", "liftoff",
-	"touchdown", "stall_warning", "flight_over", "passed", NULL };
+	"touchdown", "stall_warning", "flight_over", "passed", "predicted",
+	NULL };
 
 const char *const *mission_step_events(void)
 {
@@ -594,10 +595,52 @@ static bool read_commands(const cJSON *root, const char *key,
 	return true;
 }
 
+/* A step's "predict": {"figure", "kind": "direction"|"value",
+ * "tolerance"} at path, into p. */
+static bool read_predict(const cJSON *o, const char *path,
+    struct mission_predict *p, char *err, size_t size)
+{
+	static const char *const keys[] = { "figure", "kind", "tolerance" };
+	char at[64], figure[64] = "", kind[16] = "";
+	int f;
+
+	snprintf(at, sizeof at, "%s.predict", path);
+	if (!cJSON_IsObject(o))
+		return msg_fail(err, size, "%s: must be an object {\"figure\", "
+		    "\"kind\"}", at);
+	if (!design_json_known_keys(o, at, keys, 3, err, size) ||
+	    !design_json_string(o, "figure", at, true, 60, figure,
+	    sizeof figure, err, size) ||
+	    !design_json_string(o, "kind", at, true, 12, kind, sizeof kind, err,
+	    size))
+		return false;
+	f = mission_figure_from_key(figure);
+	if (f < 0 || f == REQ_CLIMB_TIME || f == REQ_BANK_DRIFT)
+		return msg_fail(err, size, "%s.figure: '%s' is not a figure the "
+		    "analysis gives ('mission figures' lists them; the time to "
+		    "climb and the bank drift are only flown)", at, figure);
+	if (strcmp(kind, "direction") != 0 && strcmp(kind, "value") != 0)
+		return msg_fail(err, size, "%s.kind: must be \"direction\" (up, "
+		    "down or the same) or \"value\" (a number), got '%s'", at,
+		    kind);
+	p->asked = true;
+	p->figure = (enum req_figure)f;
+	p->value = strcmp(kind, "value") == 0;
+	p->tolerance = 0.1;
+	if (!read_number(o, "tolerance", at, 0.005, 1.0, &p->tolerance, err,
+	    size))
+		return false;
+	if (!p->value && cJSON_GetObjectItemCaseSensitive(o, "tolerance"))
+		return msg_fail(err, size, "%s.tolerance: only a \"value\" has one",
+		    at);
+	return true;
+}
+
 static bool read_steps(const cJSON *root, struct mission *m, char *err,
     size_t size)
 {
-	static const char *const keys[] = { "say", "say_keys", "until" };
+	static const char *const keys[] = { "say", "say_keys", "until",
+		"predict" };
 	const cJSON *list = cJSON_GetObjectItemCaseSensitive(root, "steps");
 	const cJSON *item;
 	char path[48];
@@ -616,7 +659,8 @@ static bool read_steps(const cJSON *root, struct mission *m, char *err,
 		if (!cJSON_IsObject(item))
 			return msg_fail(err, size, "%s: must be an object {\"say\", "
 			    "\"until\"}", path);
-		if (!design_json_known_keys(item, path, keys, 3, err, size) ||
+		memset(st, 0, sizeof *st);
+		if (!design_json_known_keys(item, path, keys, 4, err, size) ||
 		    !design_json_string(item, "say", path, true, 400, st->say,
 		    sizeof st->say, err, size) ||
 		    !design_json_string(item, "say_keys", path, false, 400,
@@ -630,7 +674,16 @@ static bool read_steps(const cJSON *root, struct mission *m, char *err,
 		    st->until[8] == '\0'))
 			return msg_fail(err, size, "%s.until: '%s' is not \"command "
 			    "NAME\" or one of design_changed, liftoff, touchdown, "
-			    "stall_warning, flight_over, passed", path, st->until);
+			    "stall_warning, flight_over, passed, predicted", path,
+			    st->until);
+		if (cJSON_GetObjectItemCaseSensitive(item, "predict") != NULL &&
+		    !read_predict(cJSON_GetObjectItemCaseSensitive(item, "predict"),
+		    path, &st->predict, err, size))
+			return false;
+		if (st->predict.asked != (strcmp(st->until, "predicted") == 0))
+			return msg_fail(err, size, "%s: a step that asks for a "
+			    "prediction waits until \"predicted\", and only such a "
+			    "step does", path);
 		k++;
 	}
 	m->n_steps = k;

@@ -90,16 +90,28 @@ struct allowed_change {
 
 #define MISSION_STEPS_MAX 24
 
+/* What a step asks the player to predict with `predict`, before seeing
+ * it: which way a figure moves (up, down or the same), or its value
+ * within a share of it. */
+struct mission_predict {
+	bool asked;
+	enum req_figure figure;
+	bool value;          /* a number; false: a direction */
+	double tolerance;    /* for a number: within this share of the outcome */
+};
+
 /* A step of a scripted mission (the tutorial): T.B.D. says `say`, and the
  * next step comes when `until` happens: "command NAME" (that command done),
  * or an event: "design_changed", "liftoff", "touchdown", "stall_warning",
- * "flight_over", "passed" (the mission submitted and passed). */
+ * "flight_over", "passed" (the mission submitted and passed), "predicted"
+ * (the step's question answered with `predict`). */
 struct mission_step {
 	char say[MISSION_LINE_SIZE];
 	/* The same for the full-screen face, keys where it has keys ("" the
 	 * same words in both). */
 	char say_keys[MISSION_LINE_SIZE];
 	char until[64];
+	struct mission_predict predict;
 };
 
 struct mission {

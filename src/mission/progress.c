@@ -47,6 +47,18 @@ void progress_record(struct progress *p, const char *id, int met,
 		e->best_met = met;
 }
 
+void progress_note_predictions(struct progress *p, const char *id, int made,
+    int right)
+{
+	struct mission_progress *e = (struct mission_progress *)progress_find(p,
+	    id);
+
+	if (e != NULL) {
+		e->predictions = made;
+		e->predictions_right = right;
+	}
+}
+
 static bool whole(const cJSON *v, int min, int max, int *out)
 {
 	if (!cJSON_IsNumber(v) || v->valuedouble != floor(v->valuedouble) ||
@@ -61,7 +73,7 @@ static bool from_root(const cJSON *root, struct progress *p, char *err,
 {
 	static const char *const keys[] = { "format", "version", "missions" };
 	static const char *const entry_keys[] = { "passed", "submits",
-		"best_met" };
+		"best_met", "predictions", "predictions_right" };
 	const cJSON *list, *item;
 
 	memset(p, 0, sizeof *p);
@@ -93,7 +105,7 @@ static bool from_root(const cJSON *root, struct progress *p, char *err,
 		memset(e, 0, sizeof *e);
 		snprintf(e->id, sizeof e->id, "%s", item->string);
 		if (!cJSON_IsObject(item) ||
-		    !design_json_known_keys(item, path, entry_keys, 3, err, size))
+		    !design_json_known_keys(item, path, entry_keys, 5, err, size))
 			return cJSON_IsObject(item) ? false :
 			    msg_fail(err, size, "%s: must be an object", path);
 		if (passed != NULL && !cJSON_IsBool(passed))
@@ -105,9 +117,16 @@ static bool from_root(const cJSON *root, struct progress *p, char *err,
 		    1000000, &e->submits)) ||
 		    (cJSON_GetObjectItemCaseSensitive(item, "best_met") != NULL &&
 		    !whole(cJSON_GetObjectItemCaseSensitive(item, "best_met"), 0, 64,
-		    &e->best_met)))
-			return msg_fail(err, size, "%s: submits and best_met must be "
-			    "whole numbers", path);
+		    &e->best_met)) ||
+		    (cJSON_GetObjectItemCaseSensitive(item, "predictions") != NULL &&
+		    !whole(cJSON_GetObjectItemCaseSensitive(item, "predictions"), 0,
+		    64, &e->predictions)) ||
+		    (cJSON_GetObjectItemCaseSensitive(item, "predictions_right") !=
+		    NULL && !whole(cJSON_GetObjectItemCaseSensitive(item,
+		    "predictions_right"), 0, e->predictions, &e->predictions_right)))
+			return msg_fail(err, size, "%s: submits, best_met, predictions "
+			    "and predictions_right must be whole numbers (no more right "
+			    "than made)", path);
 		p->n++;
 	}
 	return true;
@@ -168,6 +187,12 @@ bool progress_save(const char *path, const struct progress *p, char *err,
 		cJSON_AddBoolToObject(e, "passed", p->missions[i].passed);
 		cJSON_AddNumberToObject(e, "submits", p->missions[i].submits);
 		cJSON_AddNumberToObject(e, "best_met", p->missions[i].best_met);
+		if (p->missions[i].predictions > 0) {
+			cJSON_AddNumberToObject(e, "predictions",
+			    p->missions[i].predictions);
+			cJSON_AddNumberToObject(e, "predictions_right",
+			    p->missions[i].predictions_right);
+		}
 	}
 	text = cJSON_Print(root);
 	cJSON_Delete(root);

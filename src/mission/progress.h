@@ -23,6 +23,9 @@ struct mission_progress {
 	bool passed;
 	int submits;
 	int best_met;
+	/* The last submission's predictions (`predict`): how many were made,
+	 * and how many came true. */
+	int predictions, predictions_right;
 };
 
 struct progress {
@@ -37,6 +40,11 @@ const struct mission_progress *progress_find(const struct progress *p,
 /* Records a submission of mission id that met `met` requirements. */
 void progress_record(struct progress *p, const char *id, int met,
     bool passed);
+
+/* Notes the predictions of mission id's last submission (recorded
+ * first). */
+void progress_note_predictions(struct progress *p, const char *id, int made,
+    int right);
 
 /* Loads path (a missing file is an empty progress, true); false with
  * "PATH: FIELD: reason", *out untouched. */

@@ -180,6 +180,19 @@ static double figure_of(const struct perf_figures *f,
 	return NAN;
 }
 
+double mission_figure_value(enum req_figure fig, const struct perf_figures *f,
+    const struct airplane_def *a)
+{
+	enum perf_figure group;
+	bool known;
+	double v = figure_of(f, a, fig, &known, &group);
+
+	if (!known || (group != PERF_FIG_COUNT && !perf_found(f, group)) ||
+	    !isfinite(v))
+		return NAN;
+	return v;
+}
+
 int mission_judge(const struct mission *m, const struct design *d,
     const struct clmax_table *table, struct req_result *out)
 {

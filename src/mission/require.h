@@ -32,6 +32,11 @@ struct req_result {
 int mission_judge(const struct mission *m, const struct design *d,
     const struct clmax_table *table, struct req_result *out);
 
+/* Figure fig of airplane a (its figures f, at their conditions): NAN when
+ * it is not found, or not one the analysis gives (the flown ones). */
+double mission_figure_value(enum req_figure fig, const struct perf_figures *f,
+    const struct airplane_def *a);
+
 /* Whether value meets r (its comparison and bound or bounds). */
 bool mission_meets(const struct requirement *r, double value);
 
