@@ -71,9 +71,14 @@ keys 'undo' Enter
 wait_for "undo reopens them" "^Reopened Trainer as it was before it was replaced"
 
 # --- Ctrl-D leaves as quit does ------------------------------------------------
+# Only at a prompt: readline sets the terminal up before it shows one, and
+# a Ctrl-D typed before that is the cooked terminal's end of file, which
+# the line discipline drops when readline switches it over.
+wait_for "the prompt is back" '^rbt> *$'
 keys C-d
 wait_for "Ctrl-D with unsaved work warns first" \
     "The design has changes that are not saved"
+wait_for "the prompt is back after the warning" '^rbt> *$'
 keys C-d
 wait_for "Ctrl-D again leaves" "rbt ended: 0"
 wait_for "...keeping them" "The unsaved changes to 'Trainer' are kept: 'recover"
