@@ -853,6 +853,36 @@ static void test_the_rules_as_they_happen(void **state)
 	assert_null(strstr(out.text, "Mission:"));
 }
 
+/* An allowed change for one panel: the outer panel's twist may change in
+ * tip-stall, the inner's may not, said in the reply and by the designer's
+ * leeway; the range is that panel's. */
+static void test_an_allowed_change_of_one_panel(void **state)
+{
+	struct session *s = *state;
+	const struct mission *m;
+	double lo = 0.0, hi = 0.0;
+
+	assert_int_equal(run(s, "mission start tip-stall"), CMD_OK);
+	m = session_mission(s);
+	assert_int_equal(mission_leeway_of(m, "wing", 2, "twist_deg", &lo, &hi),
+	    LEEWAY_RANGE);
+	assert_true(lo == -6.0 && hi == 6.0);
+	assert_int_equal(mission_leeway_of(m, "wing", 1, "twist_deg", &lo, &hi),
+	    LEEWAY_NONE);
+	assert_int_equal(run(s, "mission changes"), CMD_OK);
+	expect_output("  wing, panel 2  ");
+	assert_int_equal(run(s, "set wing twist_deg -1 --panel 2"), CMD_OK);
+	assert_null(strstr(out.text, "Mission:"));
+	assert_int_equal(run(s, "set wing twist_deg -1 --panel 1"), CMD_OK);
+	expect_output("Mission: outside what it allows: only panel 2 of 'wing' "
+	    "may change here, not panel 1 (its twist_deg was)");
+	assert_int_equal(run(s, "undo"), CMD_OK);
+	expect_output("Mission: within what it allows again.");
+	assert_int_equal(run(s, "set wing twist_deg -7 --panel 2"), CMD_OK);
+	expect_output("the twist_deg of 'wing' must stay from -6 deg to 6 deg "
+	    "here, and is -7 deg");
+}
+
 /* Under verbosity brief, figures gives its headline in under eight lines
  * (three minutes of speech otherwise); a group still gives all of it. */
 static void test_brief_figures_are_the_headline(void **state)
@@ -1546,6 +1576,8 @@ int main(void)
 		    test_one_truth_at_the_sessions_conditions, setup, teardown),
 		cmocka_unit_test_setup_teardown(
 		    test_every_analysis_figure_is_a_requirement, setup, teardown),
+		cmocka_unit_test_setup_teardown(test_an_allowed_change_of_one_panel,
+		    setup, teardown),
 		cmocka_unit_test_setup_teardown(test_a_step_says_true_figures,
 		    setup, teardown),
 		cmocka_unit_test_setup_teardown(test_predict_then_see,

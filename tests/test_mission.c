@@ -166,6 +166,21 @@ static void test_bad_missions(void **state)
 	expect_bad("\"requirements\": [{\"id\": \"a\", \"figure\": \"mass_kg\", "
 	    "\"at_most\": 1}], \"steps\": [{\"until\": \"liftoff\"}]}",
 	    "steps[0].say: missing");
+	/* An allowed change may name one panel, one that the part has, and
+	 * lists each part (or each of its panels) once. */
+	expect_bad("\"changes\": {\"parts\": [{\"part\": \"wing\", \"panel\": 0, "
+	    "\"params\": {\"twist_deg\": true}}]}, \"requirements\": [{\"id\": "
+	    "\"a\", \"figure\": \"mass_kg\", \"at_most\": 1}]}",
+	    "changes.parts[0].panel: must be a panel's number, 1 to");
+	expect_bad("\"changes\": {\"parts\": [{\"part\": \"wing\", \"panel\": 3, "
+	    "\"params\": {\"twist_deg\": true}}]}, \"requirements\": [{\"id\": "
+	    "\"a\", \"figure\": \"mass_kg\", \"at_most\": 1}]}",
+	    "changes.parts[0].panel: 'wing' has no panel 3");
+	expect_bad("\"changes\": {\"parts\": [{\"part\": \"wing\", \"params\": "
+	    "{\"twist_deg\": true}}, {\"part\": \"wing\", \"params\": "
+	    "{\"taper\": true}}]}, \"requirements\": [{\"id\": \"a\", \"figure\": "
+	    "\"mass_kg\", \"at_most\": 1}]}", "changes.parts[1]: 'wing' is already "
+	    "listed, at changes.parts[0]");
 	/* A step that asks for a prediction says what, of which kind, and
 	 * waits for it; only such a step waits for "predicted". */
 	expect_bad("\"requirements\": [{\"id\": \"a\", \"figure\": \"mass_kg\", "

@@ -191,13 +191,21 @@ static bool prepare(struct session *s, const char *path, struct mission *m,
 	if (ok)
 		m->start = *session_design(t);
 	session_destroy(t);
-	for (int i = 0; ok && i < m->n_allowed; i++)
-		if (design_find_part(&m->start, m->allowed[i].part) < 0) {
+	for (int i = 0; ok && i < m->n_allowed; i++) {
+		int k = design_find_part(&m->start, m->allowed[i].part);
+		if (k < 0) {
 			snprintf(err, size, "%s: changes.parts[%d].part: the start design "
 			    "has no part '%s', even after prepare", path, i,
 			    m->allowed[i].part);
 			ok = false;
+		} else if (m->allowed[i].panel > m->start.parts[k].n_panels[
+		    SIDE_RIGHT]) {
+			snprintf(err, size, "%s: changes.parts[%d].panel: '%s' has no "
+			    "panel %d, even after prepare", path, i, m->allowed[i].part,
+			    m->allowed[i].panel);
+			ok = false;
 		}
+	}
 	return ok;
 }
 
@@ -822,8 +830,13 @@ static enum cmd_status verb_changes(struct session *s)
 	if (m->n_allowed == 0 && !m->may_add_parts && !m->may_remove_parts)
 		report_note(r, "nothing", "nothing: the figures are the question");
 	for (int i = 0; i < m->n_allowed; i++) {
+		char label[DESIGN_ID_SIZE + 16];
 		allowed_text(s, &m->allowed[i], text, sizeof text);
-		report_note(r, m->allowed[i].part, text);
+		snprintf(label, sizeof label, "%s", m->allowed[i].part);
+		if (m->allowed[i].panel > 0)
+			snprintf(label + strlen(label), sizeof label - strlen(label),
+			    ", panel %d", m->allowed[i].panel);
+		report_note(r, label, text);
 	}
 	report_bool(r, "may_add_parts", "parts may be added", m->may_add_parts);
 	report_bool(r, "may_remove_parts", "parts may be removed",
@@ -1106,7 +1119,7 @@ static void try_change(struct session *t, const struct mission *m,
  * on all together when it is a panel's. */
 static void try_numeric(struct session *t, const struct mission *m,
     const struct clmax_table *table, const struct design_part *p,
-    const struct design_param *row, double lo, double hi,
+    int only_panel, const struct design_param *row, double lo, double hi,
     struct single_search *ss)
 {
 	int panels = row->scope == PARAM_PANEL ? p->n_panels[SIDE_RIGHT] : 0;
@@ -1121,6 +1134,9 @@ static void try_numeric(struct session *t, const struct mission *m,
 		}
 		for (int q = 0; q <= panels; q++) {
 			char which[16];
+			/* An entry for one panel is tried on that panel alone. */
+			if (only_panel > 0 && q != only_panel)
+				continue;
 			if (q == 0)
 				snprintf(which, sizeof which, "all");
 			else
@@ -1189,13 +1205,18 @@ static void search_single_changes(struct session *s, const struct mission *m,
 			if (!design_param_applies(&rows[r], p) ||
 			    !allowed_range(a, &rows[r], &lo, &hi))
 				continue;
-			try_numeric(t, m, table, p, &rows[r], lo, hi, ss);
+			try_numeric(t, m, table, p, rows[r].scope == PARAM_PANEL ?
+			    a->panel : 0, &rows[r], lo, hi, ss);
 		}
 		if (word_allowed(a, "flap") && (PART_SURFACES & PART_BIT(p->type)))
 			for (int k = 0; k < FLAP_KIND_COUNT; k++) {
 				char line[160];
-				snprintf(line, sizeof line, "set %s flap %s --panel all",
-				    p->id, design_flap_names()[k]);
+				if (a->panel > 0)
+					snprintf(line, sizeof line, "set %s flap %s --panel %d",
+					    p->id, design_flap_names()[k], a->panel);
+				else
+					snprintf(line, sizeof line, "set %s flap %s --panel all",
+					    p->id, design_flap_names()[k]);
 				try_change(t, m, table, line, ss);
 			}
 		if (word_allowed(a, "retractable") && p->type == PART_GEAR) {

@@ -467,15 +467,36 @@ static bool read_changes(const cJSON *root, struct mission *m, char *err,
 	cJSON_ArrayForEach(item, parts) {
 		struct allowed_change *a = &m->allowed[i];
 		const cJSON *params, *p;
-		static const char *const pkeys[] = { "part", "params" };
+		static const char *const pkeys[] = { "part", "params", "panel" };
+		const cJSON *panel;
 		snprintf(path, sizeof path, "changes.parts[%d]", i);
 		memset(a, 0, sizeof *a);
 		if (!cJSON_IsObject(item))
 			return msg_fail(err, size, "%s: must be an object", path);
-		if (!design_json_known_keys(item, path, pkeys, 2, err, size) ||
+		if (!design_json_known_keys(item, path, pkeys, 3, err, size) ||
 		    !design_json_string(item, "part", path, true, DESIGN_NAME_MAX,
 		    a->part, sizeof a->part, err, size))
 			return false;
+		panel = cJSON_GetObjectItemCaseSensitive(item, "panel");
+		if (panel != NULL && (!cJSON_IsNumber(panel) || panel->valuedouble !=
+		    floor(panel->valuedouble) || panel->valuedouble < 1 ||
+		    panel->valuedouble > DESIGN_PANELS_MAX))
+			return msg_fail(err, size, "%s.panel: must be a panel's number, "
+			    "1 to %d (leave it out for every panel)", path,
+			    DESIGN_PANELS_MAX);
+		a->panel = panel != NULL ? (int)panel->valuedouble : 0;
+		for (int k = 0; k < i; k++)
+			if (strcmp(m->allowed[k].part, a->part) == 0 &&
+			    m->allowed[k].panel == a->panel)
+				return msg_fail(err, size, "%s: '%s'%s is already listed, at "
+				    "changes.parts[%d]: list each part (or each of its panels) "
+				    "once", path, a->part, a->panel ? " on that panel" : "", k);
+		if (m->n_prepare == 0 && a->panel > 0 &&
+		    design_find_part(&m->start, a->part) >= 0 && a->panel >
+		    m->start.parts[design_find_part(&m->start, a->part)].n_panels[
+		    SIDE_RIGHT])
+			return msg_fail(err, size, "%s.panel: '%s' has no panel %d",
+			    path, a->part, a->panel);
 		/* With prepare commands the part may come from them; the game
 		 * checks it once they have run. */
 		if (m->n_prepare == 0 && design_find_part(&m->start, a->part) < 0)
@@ -821,19 +842,72 @@ bool mission_load_from(const char *path, enum fileio_origin origin,
 
 /* --- What the player may change -------------------------------------------- */
 
+/* Whether entry a lists key (or lists nothing: any). */
+static bool lists(const struct allowed_change *a, const char *key)
+{
+	if (a->n_params == 0)
+		return true;
+	for (int k = 0; k < a->n_params; k++)
+		if (strcmp(a->params[k], key) == 0)
+			return true;
+	return false;
+}
+
+/* The entry that rules part id's key: on panel (from 1) its own entry,
+ * then the part's entry for every panel; for a part-wide key (panel 0)
+ * the entry for every panel, then any that lists the key, then the
+ * part's first. NULL when the part may not change. */
+static const struct allowed_change *allowance_of(const struct mission *m,
+    const char *id, int panel, const char *key)
+{
+	const struct allowed_change *every = NULL, *first = NULL, *listing = NULL;
+
+	for (int i = 0; i < m->n_allowed; i++) {
+		const struct allowed_change *a = &m->allowed[i];
+		if (strcmp(a->part, id) != 0)
+			continue;
+		if (panel > 0 && a->panel == panel)
+			return a;
+		if (a->panel == 0 && every == NULL)
+			every = a;
+		if (first == NULL)
+			first = a;
+		if (listing == NULL && key != NULL && lists(a, key))
+			listing = a;
+	}
+	if (every != NULL || panel > 0)
+		return every;
+	return listing != NULL ? listing : first;
+}
+
 static const struct allowed_change *allowance(const struct mission *m,
     const char *id)
 {
-	for (int i = 0; i < m->n_allowed; i++)
-		if (strcmp(m->allowed[i].part, id) == 0)
-			return &m->allowed[i];
-	return NULL;
+	return allowance_of(m, id, 0, NULL);
+}
+
+/* The panels part id may change on alone, as "2" or "1 and 2", into buf;
+ * "" when an entry covers every panel or there is none. */
+static void panels_allowed(const struct mission *m, const char *id,
+    char *buf, size_t size)
+{
+	buf[0] = '\0';
+	for (int i = 0; i < m->n_allowed; i++) {
+		if (strcmp(m->allowed[i].part, id) != 0)
+			continue;
+		if (m->allowed[i].panel == 0) {
+			buf[0] = '\0';
+			return;
+		}
+		snprintf(buf + strlen(buf), size - strlen(buf), "%s%d",
+		    buf[0] ? ", " : "", m->allowed[i].panel);
+	}
 }
 
 enum mission_leeway mission_leeway_of(const struct mission *m,
-    const char *part, const char *key, double *lo, double *hi)
+    const char *part, int panel, const char *key, double *lo, double *hi)
 {
-	const struct allowed_change *a = allowance(m, part);
+	const struct allowed_change *a = allowance_of(m, part, panel, key);
 
 	if (a == NULL)
 		return LEEWAY_NONE;
@@ -872,7 +946,24 @@ static bool param_ok(const struct allowed_change *a, const char *key,
 	    "%s", id, key);
 }
 
-static bool panels_ok(const struct allowed_change *a, const struct design_part *s,
+/* Whether a change of key on panel k (from 0) of part id is allowed, by
+ * the entry that rules it (allowance_of()); a part whose other panels
+ * alone may change says which. */
+static bool panel_param_ok(const struct mission *m, const char *id, int k,
+    const char *key, double v, char *why, size_t size)
+{
+	const struct allowed_change *a = allowance_of(m, id, k + 1, key);
+	char which[64];
+
+	if (a == NULL && allowance(m, id) != NULL) {
+		panels_allowed(m, id, which, sizeof which);
+		return msg_fail(why, size, "only panel %s of '%s' may change here, "
+		    "not panel %d (its %s was)", which, id, k + 1, key);
+	}
+	return param_ok(a, key, v, id, why, size);
+}
+
+static bool panels_ok(const struct mission *m, const struct design_part *s,
     const struct design_part *p, char *why, size_t size)
 {
 	size_t n;
@@ -880,22 +971,22 @@ static bool panels_ok(const struct allowed_change *a, const struct design_part *
 
 	for (int side = 0; side < 2; side++) {
 		if (s->n_panels[side] != p->n_panels[side])
-			return param_ok(a, "panels", (double)p->n_panels[side], p->id,
-			    why, size);
+			return param_ok(allowance_of(m, p->id, 0, "panels"), "panels",
+			    (double)p->n_panels[side], p->id, why, size);
 		for (int k = 0; k < p->n_panels[side]; k++) {
 			const struct design_panel *x = &s->panels[side][k];
 			const struct design_panel *y = &p->panels[side][k];
 			for (size_t i = 0; i < n; i++)
 				if (t[i].scope == PARAM_PANEL &&
 				    design_param_get(&t[i], x) != design_param_get(&t[i], y) &&
-				    !param_ok(a, t[i].key, design_param_get(&t[i], y), p->id,
-				    why, size))
+				    !panel_param_ok(m, p->id, k, t[i].key,
+				    design_param_get(&t[i], y), why, size))
 					return false;
 			if (strcmp(x->naca, y->naca) != 0 &&
-			    !param_ok(a, "naca", 0.0, p->id, why, size))
+			    !panel_param_ok(m, p->id, k, "naca", 0.0, why, size))
 				return false;
-			if (x->flap != y->flap && !param_ok(a, "flap", 0.0, p->id, why,
-			    size))
+			if (x->flap != y->flap && !panel_param_ok(m, p->id, k, "flap",
+			    0.0, why, size))
 				return false;
 		}
 	}
@@ -1136,8 +1227,8 @@ static void operations_breaches(const struct design *s, const struct design *d,
 	}
 }
 
-/* Part p of d against its start s, under allowance a. */
-static void part_breaches(const struct allowed_change *a,
+/* Part p of d against its start s, under m's allowances. */
+static void part_breaches(const struct mission *m,
     const struct design_part *s, const struct design_part *p,
     struct breaches *b)
 {
@@ -1153,16 +1244,17 @@ static void part_breaches(const struct allowed_change *a,
 	/* Panels first: a mass that only followed the area is not a change
 	 * of its own (mass_follows_area()). */
 	if ((PART_SURFACES & PART_BIT(p->type)) &&
-	    !panels_ok(a, s, p, why, sizeof why))
+	    !panels_ok(m, s, p, why, sizeof why))
 		breach(b, why);
 	for (size_t k = 0; k < n; k++)
-		if (param_changed(&t[k], s, p) && !param_ok(a, t[k].key,
-		    design_param_get(&t[k], p), p->id, why, sizeof why))
+		if (param_changed(&t[k], s, p) && !param_ok(allowance_of(m, p->id,
+		    0, t[k].key), t[k].key, design_param_get(&t[k], p), p->id, why,
+		    sizeof why))
 			breach(b, why);
 	for (size_t k = 0; k < N_CHOICES; k++)
 		if (choice_of(s, k) != choice_of(p, k) &&
-		    !param_ok(a, choice_keys[k], choice_of(p, k), p->id, why,
-		    sizeof why))
+		    !param_ok(allowance_of(m, p->id, 0, choice_keys[k]),
+		    choice_keys[k], choice_of(p, k), p->id, why, sizeof why))
 			breach(b, why);
 }
 
@@ -1193,7 +1285,7 @@ int mission_breaches(const struct mission *m, const struct design *d,
 		const struct design_part *p = &d->parts[i];
 		int j = design_find_part(s, p->id);
 		if (j >= 0)
-			part_breaches(allowance(m, p->id), &s->parts[j], p, &b);
+			part_breaches(m, &s->parts[j], p, &b);
 		else if (!m->may_add_parts) {
 			snprintf(why, sizeof why, "'%s' was added, and no part may be "
 			    "added in this mission", p->id);

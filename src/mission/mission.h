@@ -83,6 +83,8 @@ struct requirement {
  * ranges (none listed: any parameter, within the table's ranges). */
 struct allowed_change {
 	char part[DESIGN_ID_SIZE];
+	int panel;            /* its panel parameters on this panel alone (from
+	                       * 1, both sides), 0 on every panel */
 	int n_params;
 	char params[MISSION_PARAMS_MAX][40];
 	double min[MISSION_PARAMS_MAX], max[MISSION_PARAMS_MAX];
@@ -202,7 +204,7 @@ void mission_budget_spent(const struct mission *m, const struct design *d,
  * freely (within the table's range), within [*lo, *hi], or not at all. */
 enum mission_leeway { LEEWAY_FREE, LEEWAY_RANGE, LEEWAY_NONE };
 enum mission_leeway mission_leeway_of(const struct mission *m,
-    const char *part, const char *key, double *lo, double *hi);
+    const char *part, int panel, const char *key, double *lo, double *hi);
 
 /* Every way design d leaves what mission m lets the player change from its
  * start, its budget included, each said to each(user, why) in words; how

@@ -408,7 +408,10 @@ static void draw_about(struct designer *g, int y)
 
 	/* The mission's range first: it is the one that counts here. */
 	if (m != NULL && r->param != NULL) {
-		switch (mission_leeway_of(m, g->id, r->param->key, &lo, &hi)) {
+		int panel = r->param->scope == PARAM_PANEL && g->panel < g->n_panels ?
+		    g->panel + 1 : 0;
+		switch (mission_leeway_of(m, g->id, panel, r->param->key, &lo,
+		    &hi)) {
 		case LEEWAY_NONE:
 			snprintf(leeway, sizeof leeway, "the mission: not this; ");
 			break;
