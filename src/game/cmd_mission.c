@@ -1170,16 +1170,6 @@ static bool allowed_range(const struct allowed_change *a,
 	return false;
 }
 
-static bool word_allowed(const struct allowed_change *a, const char *key)
-{
-	if (a->n_params == 0)
-		return true;
-	for (int k = 0; k < a->n_params; k++)
-		if (strcmp(a->params[k], key) == 0)
-			return true;
-	return false;
-}
-
 /* Tries every single allowed change of m's start: each numeric parameter
  * on a grid over its range, each kind of flap, the gear retracted or not
  * (a section's NACA code and added parts are left out). */
@@ -1208,7 +1198,8 @@ static void search_single_changes(struct session *s, const struct mission *m,
 			try_numeric(t, m, table, p, rows[r].scope == PARAM_PANEL ?
 			    a->panel : 0, &rows[r], lo, hi, ss);
 		}
-		if (word_allowed(a, "flap") && (PART_SURFACES & PART_BIT(p->type)))
+		if (mission_entry_lists(a, "flap") &&
+		    (PART_SURFACES & PART_BIT(p->type)))
 			for (int k = 0; k < FLAP_KIND_COUNT; k++) {
 				char line[160];
 				if (a->panel > 0)
@@ -1219,7 +1210,7 @@ static void search_single_changes(struct session *s, const struct mission *m,
 					    p->id, design_flap_names()[k]);
 				try_change(t, m, table, line, ss);
 			}
-		if (word_allowed(a, "retractable") && p->type == PART_GEAR) {
+		if (mission_entry_lists(a, "retractable") && p->type == PART_GEAR) {
 			try_change(t, m, table, "set gear retractable true", ss);
 			try_change(t, m, table, "set gear retractable false", ss);
 		}

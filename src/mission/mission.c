@@ -842,8 +842,7 @@ bool mission_load_from(const char *path, enum fileio_origin origin,
 
 /* --- What the player may change -------------------------------------------- */
 
-/* Whether entry a lists key (or lists nothing: any). */
-static bool lists(const struct allowed_change *a, const char *key)
+bool mission_entry_lists(const struct allowed_change *a, const char *key)
 {
 	if (a->n_params == 0)
 		return true;
@@ -872,7 +871,7 @@ static const struct allowed_change *allowance_of(const struct mission *m,
 			every = a;
 		if (first == NULL)
 			first = a;
-		if (listing == NULL && key != NULL && lists(a, key))
+		if (listing == NULL && key != NULL && mission_entry_lists(a, key))
 			listing = a;
 	}
 	if (every != NULL || panel > 0)

@@ -203,6 +203,9 @@ void mission_budget_spent(const struct mission *m, const struct design *d,
 /* What mission m lets the player do with parameter key of part: change it
  * freely (within the table's range), within [*lo, *hi], or not at all. */
 enum mission_leeway { LEEWAY_FREE, LEEWAY_RANGE, LEEWAY_NONE };
+
+/* Whether allowed entry a lists key (or lists nothing: any key). */
+bool mission_entry_lists(const struct allowed_change *a, const char *key);
 enum mission_leeway mission_leeway_of(const struct mission *m,
     const char *part, int panel, const char *key, double *lo, double *hi);
 
