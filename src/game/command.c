@@ -339,7 +339,7 @@ static const struct cmd_entry table[] = {
 	  0, 1, cmd_figures, analyze_options, CMD_ARG_NONE, CMD_ARG_NONE,
 	  "looking at it" },
 	{ "conditions", CONDITIONS_USAGE,
-	  "the field, day, wind and cruise of the figures",
+	  "the field, day, wind, cruise, mass and flaps of the figures",
 	  "Without arguments, shows the conditions every figure is found at: "
 	  "the field's elevation, the day's offset from the standard "
 	  "atmosphere, a steady wind over the field (from FROM_DEG off the "
