@@ -339,7 +339,7 @@ static const struct cmd_entry table[] = {
 	  0, 1, cmd_figures, analyze_options, CMD_ARG_NONE, CMD_ARG_NONE,
 	  "looking at it" },
 	{ "conditions", CONDITIONS_USAGE,
-	  "the field, day, wind, cruise, mass and flaps of the figures",
+	  "field, day, wind, cruise, mass and flaps",
 	  "Without arguments, shows the conditions every figure is found at: "
 	  "the field's elevation, the day's offset from the standard "
 	  "atmosphere, a steady wind over the field (from FROM_DEG off the "
@@ -1080,9 +1080,11 @@ enum cmd_status cmd_run_argv(struct session *s, int argc, char **argv)
 		st = CMD_USAGE;
 	} else {
 		say_command(s, e, argc, argv);
+		session_hold_remarks(s);
 		st = e->exec(s, &call);
 		if (st == CMD_OK)
 			session_emit(s, EVENT_COMMAND, 0.0, e->name);
+		session_release_remarks(s);
 		/* What it changed is kept at once: a crash after it loses
 		 * nothing. */
 		recovery_live_update(s);

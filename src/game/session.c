@@ -20,6 +20,7 @@
 #define UNDO_MAX 32
 #define FAILED_LOADS_MAX 16
 #define SESSION_SHOWN_MAX 64          /* figures noted as shown per step */
+#define SESSION_HELD_MAX 4            /* T.B.D.'s lines held in a command */
 
 /* A design being edited: where it came from, whether it has unsaved
  * changes, and its undo and redo steps (oldest first). */
@@ -76,6 +77,10 @@ struct session {
 	struct flight_run *flight;    /* the flight being flown, or NULL */
 	struct mission *mission;      /* the mission being played, or NULL */
 	int step;                     /* its scripted step now */
+	/* T.B.D.'s next lines, held while a command runs so that they come
+	 * after what it says (session_hold_remarks()). */
+	int hold_depth, n_held;
+	char held[SESSION_HELD_MAX][MISSION_LINE_SIZE];
 	struct prediction predictions[SESSION_PREDICTIONS_MAX];
 	int n_predictions;
 	/* The figures shown since the step began, by key. */
@@ -200,6 +205,31 @@ static const char *step_line(const struct session *s,
 	return s->full_screen && st->say_keys[0] != '\0' ? st->say_keys : st->say;
 }
 
+/* T.B.D.'s remark: said now, or held until the command that caused it has
+ * said its own result. */
+static void remark(struct session *s, const char *line)
+{
+	if (s->hold_depth > 0 && s->n_held < SESSION_HELD_MAX) {
+		snprintf(s->held[s->n_held++], sizeof s->held[0], "%s", line);
+		return;
+	}
+	report_tbd(s, line);
+}
+
+void session_hold_remarks(struct session *s)
+{
+	s->hold_depth++;
+}
+
+void session_release_remarks(struct session *s)
+{
+	if (s->hold_depth > 0 && --s->hold_depth > 0)
+		return;
+	for (int i = 0; i < s->n_held; i++)
+		report_tbd(s, s->held[i]);
+	s->n_held = 0;
+}
+
 /* The scripted mission moves on when its step's event comes. */
 static void advance_step(struct session *s, enum session_event_kind kind,
     const char *text)
@@ -212,9 +242,9 @@ static void advance_step(struct session *s, enum session_event_kind kind,
 	s->step++;
 	s->n_shown = 0;
 	if (s->step < m->n_steps)
-		report_tbd(s, step_line(s, &m->steps[s->step]));
+		remark(s, step_line(s, &m->steps[s->step]));
 	else
-		report_tbd(s, m->success[0] ? m->success :
+		remark(s, m->success[0] ? m->success :
 		    "That is all of it. Go and fix something real.");
 }
 

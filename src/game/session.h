@@ -67,6 +67,12 @@ void session_set_events(struct session *s, session_event_fn fn, void *user);
 void session_emit(struct session *s, enum session_event_kind kind,
     double t_s, const char *text);
 
+/* While a command runs, the lines T.B.D. says of the events it causes (a
+ * mission's next step) are held, and said when it is done: after its own
+ * result ("Airborne." after the lift-off line). Nested holds are one. */
+void session_hold_remarks(struct session *s);
+void session_release_remarks(struct session *s);
+
 /* The last lines said (results and errors), oldest first, up to
  * SESSION_HISTORY_LINES: a screen-reader user's way back. line(i) for
  * 0 <= i < session_history_count(). */
