@@ -1034,6 +1034,10 @@ static void test_predict_then_see(void **state)
 	    "now.");
 	expect_output("T.B.D.: Noted. Now make the outer panels longer");
 	assert_int_equal(run(s, "set wing span_m 3.5 --panel 2"), CMD_OK);
+	/* T.B.D.'s next step comes after the reply to the change. */
+	assert_non_null(strstr(out.text, "T.B.D.: 'predict' alone"));
+	assert_true(strstr(out.text, "Set the span of 'wing'") <
+	    strstr(out.text, "T.B.D.: 'predict' alone"));
 	assert_int_equal(run(s, "predict"), CMD_OK);
 	expect_output("step 1  you said the best lift-to-drag ratio would go "
 	    "down, from 9.5; it is 13.2: it went up");
