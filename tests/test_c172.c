@@ -16,6 +16,10 @@
  *       (flaps 30 deg, power off, 61 KIAS, maximum braking, paved, dry)
  *       ground roll 575 ft, total distance over a 50 ft obstacle
  *       1335 ft.
+ *       Section 4: maximum demonstrated crosswind velocity 15 kt.
+ * [FAR 23.233(a)] 14 CFR 23.233: a 90-degree crosswind component of not
+ *       less than 0.2 V_SO must be demonstrated safe for takeoff and
+ *       landing.
  * [TCDS] FAA type certificate data sheet 3A12 (Cessna 172), the 172S's
  *       McCauley 1A170E/JHA7660 propeller (76 in, 60 in of pitch) on its
  *       IO-360-L2A (180 hp at 2700 rpm): static rpm at full throttle not
@@ -296,6 +300,21 @@ static void test_derivatives(void **state)
 	assert_true(d->cl_da > 0.229 && d->cl_da < 1.5 * 0.229);
 }
 
+/* The largest crosswind the rudder and ailerons hold on the approach is
+ * at least what the 172S demonstrated ([POH], 15 kt) and what its
+ * certification asks ([FAR 23.233(a)], 0.2 V_SO at 48 KCAS): measured
+ * 21.4 kt, where the linear derivatives stop being trusted (20 degrees of
+ * sideslip), pilots' reports of the 172 near 20 kt. */
+static void test_crosswind(void **state)
+{
+	(void)state;
+	print_message("largest crosswind %.1f kt (limit %d)\n",
+	    f.crosswind_mps / KT, (int)f.crosswind_limit);
+	assert_true(f.crosswind_mps / KT >= 15.0);
+	assert_true(f.crosswind_mps / KT >= 0.2 * 48.0);
+	assert_true(f.crosswind_mps / KT <= 30.0);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -311,6 +330,7 @@ int main(void)
 		cmocka_unit_test(test_ceiling),
 		cmocka_unit_test(test_top_speed),
 		cmocka_unit_test(test_derivatives),
+		cmocka_unit_test(test_crosswind),
 	};
 	return cmocka_run_group_tests_name("c172", tests, setup, NULL);
 }

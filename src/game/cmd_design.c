@@ -460,6 +460,18 @@ static void report_speeds(struct report *r, const struct perf_figures *f,
 	    "landing ground roll", f->landing.roll_m, Q_GROUND);
 	figure(r, f, PERF_FIG_LANDING, "touchdown_speed_m_s", "touchdown speed",
 	    f->landing.touchdown_mps, Q_SPEED);
+	if (isfinite(f->crosswind_mps)) {
+		report_value(r, "crosswind_max_m_s", "largest crosswind",
+		    f->crosswind_mps, Q_SPEED);
+		report_string(r, "crosswind_limited_by", "crosswind set by",
+		    f->crosswind_limit == CROSSWIND_BY_RUDDER ?
+		    "the rudder at its stop" : f->crosswind_limit ==
+		    CROSSWIND_BY_AILERONS ? "the ailerons at their stop" :
+		    "the model's 20 degrees of sideslip");
+	} else
+		report_unknown(r, "crosswind_max_m_s", "largest crosswind",
+		    "it needs the derivatives at cruise and the stall "
+		    "speed with flaps, and a rudder and ailerons to hold it");
 	if (glider)
 		return;
 	figure(r, f, PERF_FIG_TAKEOFF, "takeoff_ground_roll_m",

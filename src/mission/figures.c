@@ -14,6 +14,7 @@ enum figure_needs {
 	NEEDS_GLIDER,           /* the least sink is a glider's climb */
 	NEEDS_FLAPS,
 	NEEDS_POSITIVE,         /* 0 where the airplane has none of it */
+	NEEDS_FINITE,           /* NAN where it cannot be found */
 	NEEDS_SHORT_PERIOD, NEEDS_PHUGOID, NEEDS_ROLL, NEEDS_DUTCH_ROLL,
 	NEEDS_SPIRAL, NEEDS_SPIRAL_DYING, NEEDS_SPIRAL_GROWING
 };
@@ -79,6 +80,8 @@ static const struct row {
 	  PF(takeoff_speed_mps), 1, NEEDS_ENGINE },
 	{ "absolute_ceiling_m", "absolute ceiling", FK_ALTITUDE,
 	  PERF_FIG_ABSOLUTE_CEILING, PF(absolute_ceiling_m), 1, NEEDS_ENGINE },
+	{ "crosswind_max_m_s", "largest crosswind on the approach", FK_SPEED,
+	  PERF_FIG_CRUISE, PF(crosswind_mps), 1, NEEDS_FINITE },
 	{ "power_to_weight_w_kg", "power to weight", FK_POWER_LOADING,
 	  PERF_FIG_COUNT, PF(power_to_weight_wpkg), 1, NEEDS_POSITIVE },
 	{ "thrust_to_weight", "thrust to weight", FK_COEFF, PERF_FIG_COUNT,
@@ -238,6 +241,8 @@ static bool has(const struct row *r, const struct perf_figures *f,
 		return a->lattice.flap_kind != FLAP_NONE;
 	case NEEDS_POSITIVE:
 		return v > 0.0;
+	case NEEDS_FINITE:
+		return isfinite(v);
 	case NEEDS_SHORT_PERIOD:
 		return m->short_period;
 	case NEEDS_PHUGOID:

@@ -1050,6 +1050,33 @@ static enum perf_missing stall_missing(enum phys_status st)
 	    st == PHYS_ERR_MACH ? PERF_STALL_PAST_MACH : PERF_FOUND;
 }
 
+bool perf_crosswind(const struct lattice_stability *d, double v_mps,
+    double *crosswind_mps, enum perf_crosswind_limit *limit)
+{
+	/* Per radian of sideslip: C_l_da da + C_l_dr dr = -C_l_beta and
+	 * C_n_da da + C_n_dr dr = -C_n_beta (Cramer's rule). */
+	double det = d->cl_da * d->cn_dr - d->cl_dr * d->cn_da;
+	double da, dr, beta;
+
+	*crosswind_mps = NAN;
+	*limit = CROSSWIND_BY_MODEL;
+	if (!(fabs(det) > 1e-9) || !(v_mps > 0.0))
+		return false;
+	da = (-d->cl_beta * d->cn_dr + d->cl_dr * d->cn_beta) / det;
+	dr = (-d->cn_beta * d->cl_da + d->cn_da * d->cl_beta) / det;
+	beta = PERF_SIDESLIP_LINEAR_RAD;
+	if (fabs(dr) > 1e-9 && FLIGHT_RUDDER_MAX_RAD / fabs(dr) < beta) {
+		beta = FLIGHT_RUDDER_MAX_RAD / fabs(dr);
+		*limit = CROSSWIND_BY_RUDDER;
+	}
+	if (fabs(da) > 1e-9 && FLIGHT_AILERON_MAX_RAD / fabs(da) < beta) {
+		beta = FLIGHT_AILERON_MAX_RAD / fabs(da);
+		*limit = CROSSWIND_BY_AILERONS;
+	}
+	*crosswind_mps = v_mps * sin(beta);
+	return true;
+}
+
 enum phys_status perf_figures(const struct airplane_def *a,
     const struct clmax_table *table, const struct perf_conditions *c,
     struct perf_figures *out)
@@ -1204,6 +1231,11 @@ enum phys_status perf_figures(const struct airplane_def *a,
 		f.landing.distance_m = f.landing.roll_m = 0.0;
 		f.landing.touchdown_mps = f.landing.sink_mps = 0.0;
 	}
+	f.crosswind_mps = NAN;
+	if (perf_found(&f, PERF_FIG_CRUISE) && perf_found(&f,
+	    PERF_FIG_STALL_FLAPS))
+		perf_crosswind(&f.derivatives, PERF_APPROACH_FACTOR *
+		    f.stall_speed_flaps_mps, &f.crosswind_mps, &f.crosswind_limit);
 	/* Without an engine there is no takeoff to fly (a glider would sit
 	 * out PERF_TAKEOFF_LIMIT_S on the runway). */
 	f.takeoff_ok = a->n_engines > 0 && perf_takeoff(a, table, c,

@@ -162,6 +162,13 @@ struct perf_point {
 	double full_fuel_kgps, full_battery_w;
 };
 
+/* What sets the largest crosswind. */
+enum perf_crosswind_limit {
+	CROSSWIND_BY_RUDDER,          /* the rudder reaches its stop first */
+	CROSSWIND_BY_AILERONS,
+	CROSSWIND_BY_MODEL            /* PERF_SIDESLIP_LINEAR_RAD, first */
+};
+
 struct perf_figures {
 	bool trimmable;               /* true when it flies steady and level:
 	                               * at the field and at the cruise altitude
@@ -261,7 +268,18 @@ struct perf_figures {
 	                               * (over battery power, electric); 0 for
 	                               * a jet */
 	bool electric;
+	/* The largest crosswind on the approach (perf_crosswind(), at 1.3
+	 * times the stall speed with the landing flaps): NAN where the
+	 * derivatives or that speed are not found. */
+	double crosswind_mps;
+	enum perf_crosswind_limit crosswind_limit;
 };
+
+/* How much sideslip the linear derivatives are trusted to: beyond it the
+ * fin and the wing's roots stall and the moments no longer grow with the
+ * angle (Etkin and Reid's small-disturbance theory), so the crosswind
+ * figure stops there and says so. */
+#define PERF_SIDESLIP_LINEAR_RAD (20.0 * M_PI / 180.0)
 
 /* Whether figure g of f was found. */
 bool perf_found(const struct perf_figures *f, enum perf_figure g);
@@ -315,6 +333,18 @@ enum phys_status perf_figures(const struct airplane_def *a,
 bool perf_takeoff(const struct airplane_def *a, const struct clmax_table *t,
     const struct perf_conditions *c, double *roll_m, double *speed_mps,
     double *distance_m);
+
+/* The largest crosswind (m/s, into *crosswind_mps) an airplane with
+ * derivatives d (stability axes, per radian) holds on an approach at
+ * v_mps in a steady sideslip, wings near level, its track down the
+ * runway: for a sideslip beta the ailerons and rudder that zero the
+ * rolling and yawing moments are linear in beta, and the first to reach
+ * its stop (FLIGHT_AILERON_MAX_RAD, FLIGHT_RUDDER_MAX_RAD), or
+ * PERF_SIDESLIP_LINEAR_RAD, sets the largest beta (which, into *limit);
+ * the crosswind is v sin(beta). False when the controls cannot hold any
+ * sideslip (no rudder or no ailerons). */
+bool perf_crosswind(const struct lattice_stability *d, double v_mps,
+    double *crosswind_mps, enum perf_crosswind_limit *limit);
 
 /* The landing, flown by the simulator with the landing autopilot
  * (pilot_land()): from PERF_LANDING_HEIGHT_M above the field at
