@@ -105,6 +105,13 @@ static const struct key_binding bindings[] = {
 	  "throttle 10 % more", "throttle" },
 	{ AREA_FLIGHT, "PgDn", ACT_COMMAND, "throttle %T-",
 	  "throttle 10 % less", NULL },
+	/* For keyboards without PgUp and PgDn (a laptop's, a terminal's). */
+	{ AREA_FLIGHT, "+", ACT_COMMAND, "throttle %T+",
+	  "throttle 10 % more, as PgUp", NULL },
+	{ AREA_FLIGHT, "=", ACT_COMMAND, "throttle %T+",
+	  "throttle 10 % more: the + key unshifted", NULL },
+	{ AREA_FLIGHT, "-", ACT_COMMAND, "throttle %T-",
+	  "throttle 10 % less, as PgDn", NULL },
 	{ AREA_FLIGHT, "Up", ACT_COMMAND, "pitch %P+",
 	  "the pitch the autopilot holds 1 deg up", "pitch" },
 	{ AREA_FLIGHT, "Down", ACT_COMMAND, "pitch %P-",

@@ -28,7 +28,11 @@ keys Down Down Down Down
 wait_for "five notches take it off: the flight display" "Flight: Trainer"
 wait_for "on the runway, throttle closed" "throttle    0 %"
 wait_for "the attitude shown in numbers and a horizon" "attitude: pitch 0, bank 0 deg"
-keys_times 10 PPage
+keys + +
+wait_for "+ opens the throttle too, for keyboards without PgUp" "throttle   20 %"
+keys -
+wait_for "- closes it a step" "throttle   10 %"
+keys_times 9 PPage
 wait_for "PgUp opens the throttle, a command at a time" "throttle  100 %"
 keys w w w
 wait_for "w warps time, up to 8 times here" "warp 8x"
