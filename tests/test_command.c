@@ -853,6 +853,39 @@ static void test_the_rules_as_they_happen(void **state)
 	assert_null(strstr(out.text, "Mission:"));
 }
 
+/* A bank asked for while the helper climbs or levels off is held: the
+ * helper turns as asked and keeps its height (it held wings level over
+ * every bank asked for, saying "holds 10 degrees" at 0). */
+static void test_a_bank_while_the_helper_flies(void **state)
+{
+	struct session *s = *state;
+	const char *at;
+	double bank = 0.0;
+
+	assert_int_equal(run(s, "open trainer"), CMD_OK);
+	assert_int_equal(run(s, "fly"), CMD_OK);
+	assert_int_equal(run(s, "throttle 100"), CMD_OK);
+	assert_int_equal(run(s, "until liftoff"), CMD_OK);
+	assert_int_equal(run(s, "autopilot level 300"), CMD_OK);
+	assert_int_equal(run(s, "bank -10"), CMD_OK);
+	expect_output("holds 10 degrees of bank to the left, the helper keeping "
+	    "its level-off");
+	assert_int_equal(run(s, "wait 10"), CMD_OK);
+	assert_int_equal(run(s, "instruments"), CMD_OK);
+	expect_output("helper autopilot                   level off");
+	at = strstr(out.text, "bank, right wing down");
+	assert_non_null(at);
+	assert_int_equal(sscanf(at, "bank, right wing down %lf", &bank), 1);
+	assert_true(bank < -8.0 && bank > -12.0);
+	assert_int_equal(run(s, "autopilot level 300"), CMD_OK);
+	assert_int_equal(run(s, "wait 20"), CMD_OK);
+	assert_int_equal(run(s, "instruments"), CMD_OK);
+	at = strstr(out.text, "bank, right wing down");
+	assert_int_equal(sscanf(at, "bank, right wing down %lf", &bank), 1);
+	assert_true(fabs(bank) < 2.0);   /* engaged again: wings level */
+	assert_int_equal(run(s, "abort"), CMD_OK);
+}
+
 /* An allowed change for one panel: the outer panel's twist may change in
  * tip-stall, the inner's may not, said in the reply and by the designer's
  * leeway; the range is that panel's. */
@@ -1580,6 +1613,8 @@ int main(void)
 		    test_one_truth_at_the_sessions_conditions, setup, teardown),
 		cmocka_unit_test_setup_teardown(
 		    test_every_analysis_figure_is_a_requirement, setup, teardown),
+		cmocka_unit_test_setup_teardown(test_a_bank_while_the_helper_flies,
+		    setup, teardown),
 		cmocka_unit_test_setup_teardown(test_an_allowed_change_of_one_panel,
 		    setup, teardown),
 		cmocka_unit_test_setup_teardown(test_a_step_says_true_figures,

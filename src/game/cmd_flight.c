@@ -419,9 +419,14 @@ enum cmd_status cmd_bank(struct session *s, const struct cmd_call *c)
 	r->sim.controls.bank_autopilot = true;
 	r->sim.controls.rudder_helper = true;
 	r->sim.controls.bank_target_rad = deg * DEG;
-	session_printf(s, "The autopilot holds %.0f degrees of bank%s.", fabs(deg),
-	    deg > 0.0 ? " to the right" : deg < 0.0 ? " to the left" :
-	    ": wings level");
+	/* The helper, if it flies, turns as asked and keeps its climb or
+	 * height: the bank is the player's. */
+	r->plan.bank_rad = deg * DEG;
+	session_printf(s, "The autopilot holds %.0f degrees of bank%s%s.",
+	    fabs(deg), deg > 0.0 ? " to the right" : deg < 0.0 ? " to the left" :
+	    ": wings level", !r->helper ? "" : r->plan.level_off ?
+	    ", the helper keeping its level-off" : ", the helper keeping its "
+	    "climb");
 	return CMD_OK;
 }
 
@@ -527,6 +532,7 @@ enum cmd_status cmd_autopilot(struct session *s, const struct cmd_call *c)
 	if (!r->glider && r->plan.climb_throttle <= 0.0)
 		r->plan.climb_throttle = fmax(r->sim.controls.throttle, 1.0);
 	r->plan.level_off = strcmp(c->argv[1], "level") == 0;
+	r->plan.bank_rad = 0.0;      /* the helper takes over wings level */
 	if (r->plan.level_off) {
 		if (c->argc < 3) {
 			session_errorf(s, "autopilot level needs an altitude: 'autopilot "

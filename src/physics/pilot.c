@@ -29,7 +29,7 @@ void pilot_fly(struct flight_sim *sim, const struct pilot_plan *plan)
 	c->pitch_autopilot = true;
 	c->bank_autopilot = true;
 	c->rudder_helper = true;
-	c->bank_target_rad = 0.0;
+	c->bank_target_rad = s->on_ground ? 0.0 : plan->bank_rad;
 	if (plan->glide) {
 		/* Down to the ground at the launch attitude, then the nose down
 		 * to roll out. */

@@ -23,6 +23,8 @@ struct pilot_plan {
 	bool level_off;             /* level at cruise_altitude_m */
 	double cruise_altitude_m;   /* above mean sea level */
 	bool flaps_up_when_clear;   /* the takeoff flaps up with the gear */
+	double bank_rad;            /* the bank held once airborne (+ right):
+	                             * 0 wings level, or the player's turn */
 };
 
 /* Sets sim's controls for the next step of the plan. */
