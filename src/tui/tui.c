@@ -292,10 +292,18 @@ enum cmd_status tui_run_command(struct tui *t, const char *line)
 	hangar_refresh_figures(t);
 	t->dirty = true;
 	if (answer_is_a_page(t)) {
-		hangar_draw(t);
+		tui_draw_below(t);
 		popup_lines(t, t->out_title, t->out, t->out_error, t->n_out);
 	}
 	return st;
+}
+
+void tui_draw_below(struct tui *t)
+{
+	if (t->draw_below != NULL)
+		t->draw_below(t, t->below_user);
+	else
+		hangar_draw(t);
 }
 
 void tui_run_quietly(struct tui *t, char lines[][TUI_PROMPT_MAX], int n,

@@ -97,6 +97,19 @@ static void on_flight_event(void *user, enum session_event_kind kind,
 	session_emit(f->t->s, kind, t_s, text);
 }
 
+static void draw_flight(struct flight_ui *f, const struct flight_run *r);
+
+/* Under a page opened in the flight (`i`, a ':' command's answer): the
+ * flight display as it stands. */
+static void flight_below(struct tui *t, void *user)
+{
+	struct flight_ui *f = user;
+	const struct flight_run *r = session_flight(t->s);
+
+	if (r != NULL && !t->too_small)
+		draw_flight(f, r);
+}
+
 /* The next value of a control, for the key table's placeholders. */
 static const char *control_value(void *user, char which, int step)
 {
@@ -620,6 +633,8 @@ void flight_screen(struct tui *t)
 	if (session_mission(t->s) != NULL)
 		mission_judge(session_mission(t->s), session_design(t->s),
 		    session_clmax(t->s, NULL), f.judged);
+	t->draw_below = flight_below;
+	t->below_user = &f;
 	last = now_s();
 	while (!leave && !t->quit) {
 		const struct key_binding *b;
@@ -680,6 +695,7 @@ void flight_screen(struct tui *t)
 			log_output(&f);
 		}
 	}
+	t->draw_below = NULL;
 	delwin(f.win);
 	if (!t->quit)
 		debrief(&f);

@@ -46,6 +46,11 @@ struct tui {
 	enum view view;
 	struct view_camera cam;
 
+	/* What a page opens over: the flight display while one is flown
+	 * (NULL: the hangar). */
+	void (*draw_below)(struct tui *t, void *user);
+	void *below_user;
+
 	/* What the last command said, line by line. */
 	char *out[TUI_OUT_LINES];
 	bool out_error[TUI_OUT_LINES];
@@ -90,6 +95,8 @@ void hangar_bar_text(const struct tui *t, char *buf, size_t size);
 /* tui.c: runs a command line as a key would (its answer to the status,
  * or a page when long), and shows the page of every key. */
 enum cmd_status tui_run_command(struct tui *t, const char *line);
+/* Draws what a page opens over: the flight display, or the hangar. */
+void tui_draw_below(struct tui *t);
 /* Runs the lines one after another at verbosity 0 (each says only what it
  * did, or why not), after the line done (NULL: none): no page per
  * command. */

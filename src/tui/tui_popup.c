@@ -266,7 +266,7 @@ void popup_lines(struct tui *t, const char *title, char *const *lines,
 			if (!tui_wait_for_room(t, "(the page waits: make the window "
 			    "larger)"))
 				break;
-			hangar_draw(t);
+			tui_draw_below(t);
 			win = page_window(t, lines, n, &h, &w, &inner, &total);
 			if (top > total - (h - 2))
 				top = total - (h - 2) > 0 ? total - (h - 2) : 0;

@@ -40,6 +40,11 @@ wait_for "it lifts off, and says so" "lift-off at"
 wait_for "and climbs" "height    [1-9][0-9]* m"
 keys Space
 wait_for "Space holds the flight" "PAUSED"
+keys i
+wait_for "i shows every reading on a page" "Instruments at "
+wait_for "...over the flight display, not the hangar" "Flight: Trainer  [0-9.]* s"
+keys Escape
+wait_gone "Esc closes it" "Instruments at "
 keys Space
 wait_for "and lets it go on" "  flying "
 keys Up
