@@ -30,8 +30,10 @@ BASE_CFLAGS := -std=c11 -D_DEFAULT_SOURCE -fno-math-errno $(WARNINGS) -MMD -MP
 # Library flags come from pkg-config once tools/deps.sh has made sure the
 # libraries are there (these are expanded only when a recipe runs). Only the
 # faces get curses and readline, so a curses call in the core cannot build.
+# Of curses' companion libraries only menu is used (the catalog's grid):
+# pages and prompts are plain windows, so neither panel nor form is linked.
 CORE_PKGS := libcjson
-FACE_PKGS := ncursesw panelw formw menuw readline
+FACE_PKGS := ncursesw menuw readline
 TEST_PKGS := cmocka
 pkg_cflags = $(shell $(PKG_CONFIG) --cflags $(1))
 pkg_libs   = $(shell $(PKG_CONFIG) --libs $(1))

@@ -11,8 +11,8 @@ set -u
 group=${1:-build}
 
 # pkg-config module -> Debian package
-build_modules="libcjson:libcjson-dev ncursesw:libncurses-dev panelw:libncurses-dev
-formw:libncurses-dev menuw:libncurses-dev readline:libreadline-dev"
+build_modules="libcjson:libcjson-dev ncursesw:libncurses-dev
+menuw:libncurses-dev readline:libreadline-dev"
 test_modules="cmocka:libcmocka-dev"
 # command -> Debian package
 build_tools="pkg-config:pkg-config cc:gcc make:make"
