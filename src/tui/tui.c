@@ -32,10 +32,18 @@
 static SCREEN *screen;
 static volatile sig_atomic_t got_signal;
 
-/* Gives the terminal back: cursor shown, the alternate screen left. */
+/* Gives the terminal back: cursor shown, the alternate screen left. A
+ * terminal without one (vt100, the Linux console) keeps the game's last
+ * screen, and the shell's prompt would land in its key bar: it is cleared
+ * first, the prompt then at its top. */
 static void restore_terminal(void)
 {
 	if (screen != NULL && !isendwin()) {
+		if (!tui_has_alternate_screen()) {
+			erase();
+			move(0, 0);
+			refresh();
+		}
 		curs_set(1);
 		endwin();
 	}

@@ -181,6 +181,8 @@ void tui_key_name(int is_key, wint_t ch, char *buf, size_t size);
  * to a place (terminfo's cup); kept apart because term.h's macros ("lines",
  * "columns") would clash with ordinary names. */
 bool tui_can_place_cursor(void);
+/* Whether it has an alternate screen to leave (terminfo's rmcup). */
+bool tui_has_alternate_screen(void);
 /* Whether TERM names a terminal with a terminfo entry: asked before
  * newterm(), which on an unknown one fails leaving ncurses' memory behind. */
 bool tui_terminal_known(void);

@@ -62,6 +62,13 @@ bool tui_terminal_known(void)
 	return true;
 }
 
+bool tui_has_alternate_screen(void)
+{
+	const char *rmcup = tigetstr("rmcup");
+
+	return rmcup != NULL && rmcup != (char *)-1 && rmcup[0] != '\0';
+}
+
 bool tui_can_place_cursor(void)
 {
 	const char *cup = tigetstr("cup");

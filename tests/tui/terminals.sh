@@ -194,6 +194,13 @@ for term in xterm-256color screen tmux-256color vt100 linux; do
 	wait_for "TERM=$term: the hangar under it" "static margin 23.5 % MAC"
 	quit_game "TERM=$term: q quits" q
 	given_back "TERM=$term: the terminal is restored"
+	# Without an alternate screen the game's last one stays: cleared,
+	# so the shell's next line is not written into its key bar.
+	if screen_now | grep -q "? keys  q quit"; then
+		bad "TERM=$term: the key bar is not left under the shell's prompt"
+	else
+		ok "TERM=$term: the key bar is not left under the shell's prompt"
+	fi
 done
 
 # --- Terminals that cannot: the text mode -----------------------------------
