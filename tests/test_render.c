@@ -136,6 +136,52 @@ static void test_trainer_views(void **state)
 	grid_free(g);
 }
 
+/* Whether grid g holds character ch anywhere. */
+static bool grid_has(const struct grid *g, char ch)
+{
+	char row[512];
+
+	for (int y = 0; y < g->h; y++) {
+		grid_row(g, y, row);
+		if (strchr(row, ch) != NULL)
+			return true;
+	}
+	return false;
+}
+
+/* C and N in one cell are drawn side by side, neither hiding the other
+ * (N was lost under C): ahead first in the side view. */
+static void test_c_and_n_in_one_cell(void **state)
+{
+	struct grid *g = grid_create(40, 12);
+	struct view_marks near = marks;
+	char row[512];
+	bool pair = false;
+
+	(void)state;
+	near.np_x_m = near.cg_m[0] + 0.01;
+	for (int v = 0; v < 2; v++) {
+		render_airplane(g, &trainer, (enum view)v, &near);
+		assert_true(grid_has(g, 'C'));
+		assert_true(grid_has(g, 'N'));
+	}
+	render_airplane(g, &trainer, VIEW_SIDE, &near);
+	for (int y = 0; y < g->h; y++) {
+		grid_row(g, y, row);
+		pair |= strstr(row, "CN") != NULL;
+	}
+	assert_true(pair);       /* N aft of C: stable, C first */
+	near.np_x_m = near.cg_m[0] - 0.01;
+	render_airplane(g, &trainer, VIEW_SIDE, &near);
+	pair = false;
+	for (int y = 0; y < g->h; y++) {
+		grid_row(g, y, row);
+		pair |= strstr(row, "NC") != NULL;
+	}
+	assert_true(pair);
+	grid_free(g);
+}
+
 static void test_section(void **state)
 {
 	struct grid *g = grid_create(60, 9);
@@ -197,6 +243,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_grid),
 		cmocka_unit_test(test_trainer_views),
+		cmocka_unit_test(test_c_and_n_in_one_cell),
 		cmocka_unit_test(test_section),
 		cmocka_unit_test(test_plot_and_bars),
 	};

@@ -276,6 +276,27 @@ static void draw_mark(struct grid *g, const struct frame *f, enum view v,
 	grid_put(g, x, y, ch);
 }
 
+/* C and N: each in its cell, or, when they fall in one, side by side so
+ * that neither hides the other: from the side in their true order (C
+ * ahead of N: stable), from above across the centre line. */
+static void draw_pair(struct grid *g, const struct frame *f, enum view v,
+    const double cg[3], const double np[3])
+{
+	int xc, yc, xn, yn;
+
+	to_cell(f, project(v, cg), &xc, &yc);
+	to_cell(f, project(v, np), &xn, &yn);
+	if (xc != xn || yc != yn) {
+		grid_put(g, xn, yn, 'N');
+		grid_put(g, xc, yc, 'C');
+		return;
+	}
+	if (xc + 1 >= g->w)
+		xc--;
+	grid_put(g, xc, yc, np[0] >= cg[0] ? 'C' : 'N');
+	grid_put(g, xc + 1, yc, np[0] >= cg[0] ? 'N' : 'C');
+}
+
 /* A scale line under the drawing: a round length and what it is. */
 static void draw_scale(struct grid *g, const struct frame *f)
 {
@@ -328,9 +349,11 @@ void render_airplane_camera(struct grid *g, const struct airplane_def *a,
 		double np[3] = { marks->np_x_m, 0.0, marks->cg_m[2] };
 		if (marks->thrust)
 			draw_mark(g, &f, v, marks->thrust_m, 'T');
-		if (marks->np && v != VIEW_FRONT)
+		if (marks->np && marks->cg && v != VIEW_FRONT)
+			draw_pair(g, &f, v, marks->cg_m, np);
+		else if (marks->np && v != VIEW_FRONT)
 			draw_mark(g, &f, v, np, 'N');
-		if (marks->cg)
+		else if (marks->cg)
 			draw_mark(g, &f, v, marks->cg_m, 'C');
 	}
 	draw_scale(g, &f);
