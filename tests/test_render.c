@@ -182,6 +182,40 @@ static void test_c_and_n_in_one_cell(void **state)
 	grid_free(g);
 }
 
+/* Zoomed in, the airplane reaches the bottom row; the scale bar there
+ * stays whole: its bar, its ends and its length, and nothing of the
+ * airplane through them. */
+static void test_the_scale_bar_stays_whole(void **state)
+{
+	struct grid *g = grid_create(60, 16);
+	char row[512];
+	const char *label;
+	size_t bar;
+
+	(void)state;
+	for (int k = 0; k < 3 * 9 * 9; k++) {
+		const struct view_camera close = { 6.0, -0.4 + 0.1 * (k / 3 % 9),
+			-0.4 + 0.1 * (k / 27) };
+		render_airplane_camera(g, &trainer, (enum view)(k % 3), &marks,
+		    &close);
+		grid_row(g, g->h - 1, row);
+		assert_int_equal(row[0], '|');
+		bar = strspn(row + 1, "-");
+		assert_true(bar >= 1);
+		assert_int_equal(row[1 + bar], '|');
+		label = row + 2 + bar;
+		assert_int_equal(label[0], ' ');
+		/* the label's number, then " m", then a blank cell */
+		assert_true(strspn(label + 1, "0123456789.") >= 1);
+		label += 1 + strspn(label + 1, "0123456789.");
+		assert_int_equal(strncmp(label, " m", 2), 0);
+		assert_true(label[2] == '\0' || label[2] == ' ');
+		/* and nothing of the airplane between the bar's ends */
+		assert_int_equal(strspn(row + 1, "-"), bar);
+	}
+	grid_free(g);
+}
+
 static void test_section(void **state)
 {
 	struct grid *g = grid_create(60, 9);
@@ -244,6 +278,7 @@ int main(void)
 		cmocka_unit_test(test_grid),
 		cmocka_unit_test(test_trainer_views),
 		cmocka_unit_test(test_c_and_n_in_one_cell),
+		cmocka_unit_test(test_the_scale_bar_stays_whole),
 		cmocka_unit_test(test_section),
 		cmocka_unit_test(test_plot_and_bars),
 	};

@@ -309,10 +309,14 @@ static void draw_scale(struct grid *g, const struct frame *f)
 		if (steps[i] * f->s <= g->w / 4.0)
 			len = steps[i];
 	cols = (int)lround(len * f->s);
+	snprintf(label, sizeof label, " %g m", len);
+	/* Zoomed in, the airplane reaches the bottom row: the bar and its
+	 * label are drawn on cells of their own, and one more of space. */
+	for (int x = 0; x <= cols + (int)strlen(label) + 1 && x < g->w; x++)
+		grid_put(g, x, g->h - 1, ' ');
 	grid_line(g, 0, g->h - 1, cols, g->h - 1, '-');
 	grid_put(g, 0, g->h - 1, '|');
 	grid_put(g, cols, g->h - 1, '|');
-	snprintf(label, sizeof label, " %g m", len);
 	grid_text(g, cols + 1, g->h - 1, label);
 }
 
