@@ -182,6 +182,42 @@ static void test_c_and_n_in_one_cell(void **state)
 	grid_free(g);
 }
 
+/* The cell of mark ch in g, into *x and *y; false when it is not drawn. */
+static bool mark_at(const struct grid *g, char ch, int *x, int *y)
+{
+	char row[512];
+
+	for (*y = 0; *y < g->h; (*y)++) {
+		const char *at;
+		grid_row(g, *y, row);
+		if ((at = strchr(row, ch)) != NULL) {
+			*x = (int)(at - row);
+			return true;
+		}
+	}
+	return false;
+}
+
+/* Zooming in keeps the centre of mass where it was drawn (the hangar
+ * zoomed about the drawing's middle, and C ran off it). */
+static void test_zoom_about_the_centre_of_mass(void **state)
+{
+	struct grid *g = grid_create(78, 22);
+	int x1 = 0, y1 = 0, x4 = -9, y4 = -9;
+
+	(void)state;
+	for (int v = 0; v < 2; v++) {
+		render_airplane_camera(g, &trainer, (enum view)v, &marks,
+		    &(struct view_camera){ 1.0, 0.0, 0.0 });
+		assert_true(mark_at(g, 'C', &x1, &y1));
+		render_airplane_camera(g, &trainer, (enum view)v, &marks,
+		    &(struct view_camera){ 4.0, 0.0, 0.0 });
+		assert_true(mark_at(g, 'C', &x4, &y4));
+		assert_true(abs(x4 - x1) <= 1 && abs(y4 - y1) <= 1);
+	}
+	grid_free(g);
+}
+
 /* Zoomed in, the airplane reaches the bottom row; the scale bar there
  * stays whole: its bar, its ends and its length, and nothing of the
  * airplane through them. */
@@ -279,6 +315,7 @@ int main(void)
 		cmocka_unit_test(test_trainer_views),
 		cmocka_unit_test(test_c_and_n_in_one_cell),
 		cmocka_unit_test(test_the_scale_bar_stays_whole),
+		cmocka_unit_test(test_zoom_about_the_centre_of_mass),
 		cmocka_unit_test(test_section),
 		cmocka_unit_test(test_plot_and_bars),
 	};

@@ -243,14 +243,25 @@ static char slope_char(int dx, int dy)
 	return (dx > 0) == (dy > 0) ? '\\' : '/';
 }
 
+/* The scene drawn through the camera; zoomed in, about focus (where it
+ * is drawn at zoom 1 it stays: the centre of mass does not run off the
+ * view), or about the middle where focus is NULL. */
 static void draw_scene(struct grid *g, const struct scene *sc, struct frame *f,
-    const struct view_camera *cam)
+    const struct view_camera *cam, const struct pt *focus)
 {
 	double width = fmax(sc->h_max - sc->h_min, 1e-6);
 	double height = fmax(sc->v_max - sc->v_min, 1e-6);
 	double zoom = fmin(fmax(cam->zoom, VIEW_ZOOM_MIN), VIEW_ZOOM_MAX);
-	double ch = 0.5 * (sc->h_min + sc->h_max) + cam->pan_h * width;
-	double cv = 0.5 * (sc->v_min + sc->v_max) + cam->pan_v * height;
+	double mh = 0.5 * (sc->h_min + sc->h_max);
+	double mv = 0.5 * (sc->v_min + sc->v_max);
+	double ch, cv;
+
+	if (focus != NULL) {
+		mh = focus->h + (mh - focus->h) / zoom;
+		mv = focus->v + (mv - focus->v) / zoom;
+	}
+	ch = mh + cam->pan_h * width;
+	cv = mv + cam->pan_v * height;
 
 	f->rows = g->h - 2;
 	f->s = zoom * fmin((g->w - 1) / width, (f->rows - 1) * CELL_ASPECT /
@@ -348,7 +359,11 @@ void render_airplane_camera(struct grid *g, const struct airplane_def *a,
 		grid_text(g, 0, 0, "(nothing to draw)");
 		return;
 	}
-	draw_scene(g, &sc, &f, cam);
+	{
+		struct pt c = marks != NULL && marks->cg ? project(v, marks->cg_m) :
+		    (struct pt){ 0.0, 0.0 };
+		draw_scene(g, &sc, &f, cam, marks != NULL && marks->cg ? &c : NULL);
+	}
 	if (marks != NULL) {
 		double np[3] = { marks->np_x_m, 0.0, marks->cg_m[2] };
 		if (marks->thrust)
