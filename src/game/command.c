@@ -666,11 +666,12 @@ void cmd_list_entry(const struct cmd_entry *e,
 	}
 	while (strlen(p) + (size_t)indent > 78) {
 		int room = 78 - indent, cut = 0, blank = 0;
-		/* After an alternative's '|', so a keyword keeps its argument
-		 * ("takeoff-flaps DEG"); at a blank only when no '|' fits. */
+		/* Before an alternative's '|', so a keyword keeps its argument
+		 * ("takeoff-flaps DEG") and the next line's '|' says it goes on;
+		 * at a blank only when no '|' fits. */
 		for (int k = 0; k < room; k++) {
-			if (p[k] == '|')
-				cut = k + 1;
+			if (p[k] == '|' && k > 0)
+				cut = k;
 			else if (p[k] == ' ')
 				blank = k + 1;
 		}
