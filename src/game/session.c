@@ -898,8 +898,12 @@ void session_add_prediction(struct session *s, const struct prediction *p)
 
 void session_note_shown(struct session *s, const char *key)
 {
-	if (s == NULL || key == NULL || session_was_shown(s, key) ||
-	    s->n_shown == SESSION_SHOWN_MAX)
+	/* Only a step that asks for a prediction needs to know: every other
+	 * figure shown is no one's business, and costs nothing. */
+	if (s == NULL || key == NULL || s->mission == NULL ||
+	    s->step >= s->mission->n_steps ||
+	    !s->mission->steps[s->step].predict.asked ||
+	    session_was_shown(s, key) || s->n_shown == SESSION_SHOWN_MAX)
 		return;
 	snprintf(s->shown[s->n_shown++], sizeof s->shown[0], "%s", key);
 }

@@ -211,7 +211,8 @@ const struct prediction *session_prediction(const struct session *s, int i);
 void session_add_prediction(struct session *s, const struct prediction *p);
 
 /* That the figure of key (as `analyze --json` names it) was shown to the
- * player, and whether it was since the mission's step began. */
+ * player, and whether it was since the mission's step began; kept only
+ * while that step asks for a prediction. */
 void session_note_shown(struct session *s, const char *key);
 bool session_was_shown(const struct session *s, const char *key);
 
