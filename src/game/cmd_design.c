@@ -293,23 +293,34 @@ void cmd_conditions_airplane(struct session *s, const struct design *d,
 	cmd_load_mass(s, d, a, session_conditions(s)->mass, true);
 }
 
-double cmd_figure_now(struct session *s, const struct design *d,
-    enum req_figure f)
+void cmd_figures_now(struct session *s, const struct design *d,
+    const enum req_figure *f, int n, double *out)
 {
 	static struct perf_figures figs;
 	const struct clmax_table *t = session_clmax(s, NULL);
 	struct airplane_def a;
 	struct perf_conditions pc;
 	char err[256];
+	bool found;
 
-	if (d == NULL || t == NULL || !design_to_airplane(d, &a, NULL, err,
-	    sizeof err))
-		return NAN;
-	cmd_conditions_airplane(s, d, &a);
-	cmd_conditions_for(s, d, &pc);
-	if (perf_figures(&a, t, &pc, &figs) != PHYS_OK)
-		return NAN;
-	return mission_figure_value(f, &figs, &a);
+	found = d != NULL && t != NULL && design_to_airplane(d, &a, NULL, err,
+	    sizeof err);
+	if (found) {
+		cmd_conditions_airplane(s, d, &a);
+		cmd_conditions_for(s, d, &pc);
+		found = perf_figures(&a, t, &pc, &figs) == PHYS_OK;
+	}
+	for (int i = 0; i < n; i++)
+		out[i] = found ? mission_figure_value(f[i], &figs, &a) : NAN;
+}
+
+double cmd_figure_now(struct session *s, const struct design *d,
+    enum req_figure f)
+{
+	double v;
+
+	cmd_figures_now(s, d, &f, 1, &v);
+	return v;
 }
 
 /* Words for the mass the figures are at: "1157 kg (its maximum takeoff

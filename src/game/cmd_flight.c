@@ -843,18 +843,18 @@ static void your_predictions(struct session *s, struct report *rep,
     const struct flight_run *r)
 {
 	char label[32], line[800];
+	double now[SESSION_PREDICTIONS_MAX];
 
 	if (session_prediction_count(s) == 0)
 		return;
 	report_group(rep, NULL, "Your predictions, beside what happened");
+	cmd_predictions_now(s, &r->design, now);
 	for (int i = 0; i < session_prediction_count(s); i++) {
 		const struct prediction *p = session_prediction(s, i);
 		bool flown = p->figure == REQ_TAKEOFF_ROLL && r->liftoff_seen;
-		double now = flown ? r->liftoff_x_m : cmd_figure_now(s, &r->design,
-		    (enum req_figure)p->figure);
 		snprintf(label, sizeof label, "step %d", p->step + 1);
-		cmd_prediction_words(s, p, now, flown ? "it rolled" :
-		    "the analysis gives", line, sizeof line);
+		cmd_prediction_words(s, p, flown ? r->liftoff_x_m : now[i], flown ?
+		    "it rolled" : "the analysis gives", line, sizeof line);
 		report_note(rep, label, line);
 	}
 }

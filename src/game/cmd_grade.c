@@ -540,7 +540,12 @@ static char *handin_text(struct session *s, const struct mission *m,
 	flight = flight_record(s, m);
 	cJSON_AddItemToObject(root, "flight", flight != NULL ? flight :
 	    cJSON_CreateNull());
-	cJSON_AddItemToObject(root, "predictions", cmd_predictions_json(s));
+	{
+		double now[SESSION_PREDICTIONS_MAX];
+		cmd_predictions_now(s, session_design(s), now);
+		cJSON_AddItemToObject(root, "predictions", cmd_predictions_json(s,
+		    now));
+	}
 	free(design);
 	text = cJSON_Print(root);
 	cJSON_Delete(root);

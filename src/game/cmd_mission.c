@@ -613,14 +613,9 @@ static void keep_submission(struct session *s, const struct mission *m,
 	}
 	progress_record(&p, m->id, met, passed);
 	{
-		int right = 0;
-		for (int i = 0; i < session_prediction_count(s); i++) {
-			const struct prediction *q = session_prediction(s, i);
-			right += cmd_prediction_right(s, q, cmd_figure_now(s,
-			    session_design(s), (enum req_figure)q->figure));
-		}
+		double now[SESSION_PREDICTIONS_MAX];
 		progress_note_predictions(&p, m->id, session_prediction_count(s),
-		    right);
+		    cmd_predictions_now(s, session_design(s), now));
 	}
 	if (!progress_save(file, &p, err, sizeof err))
 		session_errorf(s, "the progress was not saved: %s", err);

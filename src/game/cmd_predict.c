@@ -57,44 +57,65 @@ bool cmd_prediction_right(struct session *s, const struct prediction *p,
 	    p->direction;
 }
 
+/* What happened, against what was said. */
+static const char *outcome_words(struct session *s,
+    const struct prediction *p, double now)
+{
+	static const char *const went[] = { "it went down", "it stayed the same",
+		"it went up" };
+
+	if (!isfinite(now) || (!p->value && !isfinite(p->before)))
+		return "it cannot be judged";
+	if (cmd_prediction_right(s, p, now))
+		return p->value ? "within it, as you said" : "as you said";
+	return p->value ? "outside it" :
+	    went[moved(s, p->figure, p->before, now) + 1];
+}
+
 void cmd_prediction_words(struct session *s, const struct prediction *p,
     double now, const char *now_is, char *buf, size_t size)
 {
 	enum qty q = cmd_figure_qty(p->figure);
 	const char *label = mission_figure_label(p->figure);
-	char before[64], at[64], guess[64];
+	const char *seen = p->seen ? " (after it was shown)" : "";
+	char said[160], at[64] = "not found", v[64];
 
-	report_format_in(s, p->before, q, before, sizeof before);
-	report_format_in(s, now, q, at, sizeof at);
+	if (isfinite(now))
+		report_format_in(s, now, q, at, sizeof at);
 	if (p->value) {
-		report_format_in(s, p->guess, q, guess, sizeof guess);
-		snprintf(buf, size, "you said the %s would be %s, within %.0f %%%s; "
-		    "%s %s: %s", label, guess, 100.0 * p->tolerance, p->seen ?
-		    " (after it was shown)" : "", now_is, isfinite(now) ? at :
-		    "not found", !isfinite(now) ? "it cannot be judged" :
-		    cmd_prediction_right(s, p, now) ? "within it, as you said" :
-		    "outside it");
-		return;
+		report_format_in(s, p->guess, q, v, sizeof v);
+		snprintf(said, sizeof said, "be %s, within %.0f %%", v,
+		    100.0 * p->tolerance);
+	} else {
+		report_format_in(s, p->before, q, v, sizeof v);
+		snprintf(said, sizeof said, "%s, from %s",
+		    direction_words(p->direction), v);
 	}
-	snprintf(buf, size, "you said the %s would %s, from %s%s; %s %s: %s",
-	    label, direction_words(p->direction), before, p->seen ?
-	    " (after it was shown)" : "", now_is, isfinite(now) ? at :
-	    "not found", !isfinite(now) || !isfinite(p->before) ?
-	    "it cannot be judged" : cmd_prediction_right(s, p, now) ?
-	    "as you said" : moved(s, p->figure, p->before, now) == 0 ?
-	    "it stayed the same" : moved(s, p->figure, p->before, now) > 0 ?
-	    "it went up" : "it went down");
+	snprintf(buf, size, "you said the %s would %s%s; %s %s: %s", label, said,
+	    seen, now_is, at, outcome_words(s, p, now));
 }
 
-struct cJSON *cmd_predictions_json(struct session *s)
+int cmd_predictions_now(struct session *s, const struct design *d,
+    double *now)
+{
+	enum req_figure f[SESSION_PREDICTIONS_MAX];
+	int n = session_prediction_count(s), right = 0;
+
+	for (int i = 0; i < n; i++)
+		f[i] = (enum req_figure)session_prediction(s, i)->figure;
+	cmd_figures_now(s, d, f, n, now);
+	for (int i = 0; i < n; i++)
+		right += cmd_prediction_right(s, session_prediction(s, i), now[i]);
+	return right;
+}
+
+struct cJSON *cmd_predictions_json(struct session *s, const double *now)
 {
 	cJSON *list = cJSON_CreateArray();
-	double now;
 
 	for (int i = 0; i < session_prediction_count(s); i++) {
 		const struct prediction *p = session_prediction(s, i);
 		cJSON *o = cJSON_CreateObject();
-		now = cmd_figure_now(s, session_design(s), p->figure);
 		cJSON_AddNumberToObject(o, "step", p->step + 1);
 		cJSON_AddStringToObject(o, "figure", mission_figure_key(p->figure));
 		cJSON_AddStringToObject(o, "kind", p->value ? "value" : "direction");
@@ -106,9 +127,10 @@ struct cJSON *cmd_predictions_json(struct session *s)
 			    p->direction < 0 ? "down" : "same");
 		cJSON_AddItemToObject(o, "before", isfinite(p->before) ?
 		    cJSON_CreateNumber(p->before) : cJSON_CreateNull());
-		cJSON_AddItemToObject(o, "now", isfinite(now) ?
-		    cJSON_CreateNumber(now) : cJSON_CreateNull());
-		cJSON_AddBoolToObject(o, "right", cmd_prediction_right(s, p, now));
+		cJSON_AddItemToObject(o, "now", isfinite(now[i]) ?
+		    cJSON_CreateNumber(now[i]) : cJSON_CreateNull());
+		cJSON_AddBoolToObject(o, "right", cmd_prediction_right(s, p,
+		    now[i]));
 		cJSON_AddBoolToObject(o, "seen_before", p->seen);
 		cJSON_AddNumberToObject(o, "at", (double)p->at);
 		cJSON_AddItemToArray(list, o);
@@ -122,6 +144,7 @@ static enum cmd_status list_predictions(struct session *s)
 	const struct mission *m = session_mission(s);
 	struct report *r;
 	char title[DESIGN_NAME_SIZE + 96], label[32], line[800];
+	double now[SESSION_PREDICTIONS_MAX];
 
 	if (m == NULL || session_prediction_count(s) == 0) {
 		session_printf(s, "No predictions yet: a mission's step asks for one "
@@ -132,14 +155,14 @@ static enum cmd_status list_predictions(struct session *s)
 	snprintf(title, sizeof title, "Your predictions in %s, beside the "
 	    "figures now:", m->title);
 	r = report_begin(s, title);
+	cmd_predictions_now(s, session_design(s), now);
 	for (int i = 0; i < session_prediction_count(s); i++) {
 		const struct prediction *p = session_prediction(s, i);
-		double now = cmd_figure_now(s, session_design(s), p->figure);
 		snprintf(label, sizeof label, "step %d", p->step + 1);
-		cmd_prediction_words(s, p, now, "it is", line, sizeof line);
+		cmd_prediction_words(s, p, now[i], "it is", line, sizeof line);
 		report_note(r, label, line);
 	}
-	report_json(r, "predictions", cmd_predictions_json(s));
+	report_json(r, "predictions", cmd_predictions_json(s, now));
 	return report_end(r);
 }
 

@@ -107,7 +107,11 @@ bool cmd_prediction_right(struct session *s, const struct prediction *p,
     double now);
 void cmd_prediction_words(struct session *s, const struct prediction *p,
     double now, const char *now_is, char *buf, size_t size);
-struct cJSON *cmd_predictions_json(struct session *s);
+struct cJSON *cmd_predictions_json(struct session *s, const double *now);
+/* Each prediction's figure for design d now (one analysis for all), into
+ * now (room for SESSION_PREDICTIONS_MAX); how many of them came true. */
+int cmd_predictions_now(struct session *s, const struct design *d,
+    double *now);
 
 /* The units figure f is said in. */
 enum qty cmd_figure_qty(enum req_figure f);
@@ -116,6 +120,9 @@ enum qty cmd_figure_qty(enum req_figure f);
  * found. */
 double cmd_figure_now(struct session *s, const struct design *d,
     enum req_figure f);
+/* The same for n figures, from one analysis, into out. */
+void cmd_figures_now(struct session *s, const struct design *d,
+    const enum req_figure *f, int n, double *out);
 void cmd_requirement_bound(const struct report *r,
     const struct requirement *q, char *buf, size_t size);
 /* A value of q's figure as the report writes it ("27.4 m/s"). */
