@@ -305,7 +305,7 @@ static void grade_csv(struct session *s, const struct mission *m,
 
 /* --- JSON and text -------------------------------------------------------- */
 
-static cJSON *number_or_null(double v)
+cJSON *cmd_json_number(double v)
 {
 	return isfinite(v) ? cJSON_CreateNumber(v) : cJSON_CreateNull();
 }
@@ -351,10 +351,10 @@ static cJSON *grade_json(const struct mission *m, const struct graded *g)
 		bounds(q, &low, &high);
 		cJSON_AddStringToObject(r, "id", q->id);
 		cJSON_AddStringToObject(r, "figure", mission_figure_key(q->figure));
-		cJSON_AddItemToObject(r, "value", number_or_null(g->res[i].known ?
+		cJSON_AddItemToObject(r, "value", cmd_json_number(g->res[i].known ?
 		    g->res[i].value : NAN));
-		cJSON_AddItemToObject(r, "low", number_or_null(low));
-		cJSON_AddItemToObject(r, "high", number_or_null(high));
+		cJSON_AddItemToObject(r, "low", cmd_json_number(low));
+		cJSON_AddItemToObject(r, "high", cmd_json_number(high));
 		cJSON_AddBoolToObject(r, "met", g->res[i].met);
 		if (!g->res[i].known)
 			cJSON_AddStringToObject(r, "not_found", g->unknown[i]);
@@ -490,7 +490,7 @@ static cJSON *flight_record(struct session *s, const struct mission *m)
 	cJSON_AddStringToObject(o, "design", r->design.name);
 	cJSON_AddStringToObject(o, "ended", flightrun_ending(r, why, sizeof why));
 	cJSON_AddNumberToObject(o, "time_s", r->sim.s.t_s);
-	cJSON_AddItemToObject(o, "liftoff_distance_m", number_or_null(
+	cJSON_AddItemToObject(o, "liftoff_distance_m", cmd_json_number(
 	    r->liftoff_seen ? r->liftoff_x_m : NAN));
 	cJSON_AddNumberToObject(o, "max_height_m", r->max_altitude_m -
 	    r->sim.field_elevation_m);
@@ -511,7 +511,7 @@ static cJSON *flight_record(struct session *s, const struct mission *m)
 		cJSON_AddStringToObject(v, "verdict", k == FLOWN_MET ? "met" :
 		    k == FLOWN_FAILED ? "failed" : k == FLOWN_ELSEWHERE ?
 		    "not at its conditions" : "not decided");
-		cJSON_AddItemToObject(v, "value", number_or_null(value));
+		cJSON_AddItemToObject(v, "value", cmd_json_number(value));
 		cJSON_AddItemToArray(list, v);
 	}
 	return o;
@@ -782,7 +782,7 @@ static cJSON *class_json(const struct class_report *c)
 			best = cJSON_AddObjectToObject(o, "best");
 			for (int q = 0; q < m->n_requirements; q++)
 				cJSON_AddItemToObject(best, m->requirements[q].id,
-				    number_or_null(a->best[q]));
+				    cmd_json_number(a->best[q]));
 			cJSON_AddItemToArray(ms, o);
 		}
 		cJSON_AddItemToArray(list, st);

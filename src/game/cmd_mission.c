@@ -1278,10 +1278,9 @@ static void say_margins(struct session *s, const struct mission *m,
 			    "solution; needs %s", q->id, mission_figure_label(q->figure),
 			    a, b, bound);
 		cJSON_AddStringToObject(e, "id", q->id);
-		cJSON_AddItemToObject(e, "start", start[i].known ?
-		    cJSON_CreateNumber(start[i].value) : cJSON_CreateNull());
-		cJSON_AddItemToObject(e, "solution", res[i].known ?
-		    cJSON_CreateNumber(res[i].value) : cJSON_CreateNull());
+		/* An unknown figure's value is NAN: null. */
+		cJSON_AddItemToObject(e, "start", cmd_json_number(start[i].value));
+		cJSON_AddItemToObject(e, "solution", cmd_json_number(res[i].value));
 		cJSON_AddNumberToObject(e, "limit", q->compare == REQ_BETWEEN &&
 		    res[i].known && fabs(res[i].value - q->value2) <
 		    fabs(res[i].value - q->value) ? q->value2 : q->value);

@@ -125,10 +125,8 @@ struct cJSON *cmd_predictions_json(struct session *s, const double *now)
 		} else
 			cJSON_AddStringToObject(o, "said", p->direction > 0 ? "up" :
 			    p->direction < 0 ? "down" : "same");
-		cJSON_AddItemToObject(o, "before", isfinite(p->before) ?
-		    cJSON_CreateNumber(p->before) : cJSON_CreateNull());
-		cJSON_AddItemToObject(o, "now", isfinite(now[i]) ?
-		    cJSON_CreateNumber(now[i]) : cJSON_CreateNull());
+		cJSON_AddItemToObject(o, "before", cmd_json_number(p->before));
+		cJSON_AddItemToObject(o, "now", cmd_json_number(now[i]));
 		cJSON_AddBoolToObject(o, "right", cmd_prediction_right(s, p,
 		    now[i]));
 		cJSON_AddBoolToObject(o, "seen_before", p->seen);

@@ -113,6 +113,9 @@ struct cJSON *cmd_predictions_json(struct session *s, const double *now);
 int cmd_predictions_now(struct session *s, const struct design *d,
     double *now);
 
+/* A number for JSON, null where it is not finite (not found). */
+struct cJSON *cmd_json_number(double v);
+
 /* The units figure f is said in. */
 enum qty cmd_figure_qty(enum req_figure f);
 /* Figure f of design d at the session's conditions (its mass, field, day
