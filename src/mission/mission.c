@@ -126,16 +126,31 @@ int mission_figure_from_key(const char *key)
 	return i >= 0 ? REQ_FIGURE_COUNT + i : -1;
 }
 
+/* The limits any airplane's figure f lies within (SI), its unit and why:
+ * the enum's own, or its kind's (figures.h). */
+static void figure_limits(enum req_figure f, double *min, double *max,
+    const char **unit, const char **why)
+{
+	if ((int)f >= 0 && f < REQ_FIGURE_COUNT) {
+		*min = figures[f].min;
+		*max = figures[f].max;
+		*unit = figures[f].unit;
+		*why = figures[f].why;
+	} else if (analysis_index(f) >= 0) {
+		figure_kind_limits(analysis_figure_kind(analysis_index(f)), min,
+		    max, unit, why);
+	} else {
+		*min = *max = 0.0;
+		*unit = *why = "";
+	}
+}
+
 const char *mission_figure_unit(enum req_figure f)
 {
 	double min, max;
-	const char *unit = "", *why;
+	const char *unit, *why;
 
-	if ((int)f >= 0 && f < REQ_FIGURE_COUNT)
-		return figures[f].unit;
-	if (analysis_index(f) >= 0)
-		figure_kind_limits(analysis_figure_kind(analysis_index(f)), &min,
-		    &max, &unit, &why);
+	figure_limits(f, &min, &max, &unit, &why);
 	return unit;
 }
 
@@ -221,14 +236,7 @@ static bool limit_in_reach(enum req_figure f, double v, const char *path,
 	double min, max;
 	const char *unit, *why;
 
-	if (f < REQ_FIGURE_COUNT) {
-		min = figures[f].min;
-		max = figures[f].max;
-		unit = figures[f].unit;
-		why = figures[f].why;
-	} else
-		figure_kind_limits(analysis_figure_kind(analysis_index(f)), &min,
-		    &max, &unit, &why);
+	figure_limits(f, &min, &max, &unit, &why);
 	if (v >= min && v <= max)
 		return true;
 	/* 5 for a static margin of 0.05: a percent where a fraction is. */
