@@ -65,6 +65,11 @@ check "a first word in full runs" 0 "drag polar" "" -- plot polar trainer
 check "a missing design file" 1 "" "no-such.json: No such file" -- analyze "$tmp/no-such.json"
 check "analyze a starter design" 0 "static margin" "" -- analyze trainer
 check "analyze as JSON" 0 '"stall_speed_m_s":' "" -- analyze trainer --json
+check "compare two designs" 0 "best lift-to-drag ratio *12.3 to 29.9" "" -- \
+    compare trainer sailplane
+check "compare as JSON" 0 '"parameters_differ":' "" -- compare trainer \
+    sailplane --json
+check "diff needs an open design" 1 "" "no design is open" -- diff
 check "a Selig airfoil file" 0 "^NACA 2412$" "" -- airfoil 2412
 check "simulate a flight" 0 "why it ended" "" -- simulate trainer --duration 30 --trace "$tmp/t.csv"
 # A random airplane of make soak's that rolls into the ground: the reason

@@ -1214,6 +1214,111 @@ static void test_every_analysis_figure_is_a_requirement(void **state)
 	assert_true(tried > 4 * 60);
 }
 
+static double json_figure(const char *text, const char *key)
+{
+	cJSON *root = cJSON_Parse(text);
+	const cJSON *v = cJSON_GetObjectItemCaseSensitive(root, key);
+	double x = cJSON_IsNumber(v) ? v->valuedouble : NAN;
+
+	cJSON_Delete(root);
+	return x;
+}
+
+/* The entry of compare's JSON list for figure or parameter key (of part,
+ * on panel: 0 the part's own), or NULL. */
+static const cJSON *compared(const cJSON *list, const char *key,
+    const char *part, int panel)
+{
+	const cJSON *e;
+
+	cJSON_ArrayForEach(e, list) {
+		const cJSON *k = cJSON_GetObjectItemCaseSensitive(e, "key");
+		const cJSON *p = cJSON_GetObjectItemCaseSensitive(e, "part");
+		const cJSON *n = cJSON_GetObjectItemCaseSensitive(e, "panel");
+		if (strcmp(k->valuestring, key) == 0 && (part == NULL ||
+		    strcmp(p->valuestring, part) == 0) && (part == NULL ||
+		    (n == NULL ? 0 : n->valueint) == panel))
+			return e;
+	}
+	return NULL;
+}
+
+static double number_of(const cJSON *o, const char *key)
+{
+	const cJSON *v = cJSON_GetObjectItemCaseSensitive(o, key);
+
+	assert_true(cJSON_IsNumber(v));
+	return v->valuedouble;
+}
+
+/* `diff` and `compare`: the figures are analyze's, to the digit, and the
+ * values that differ are the ones changed, each once; a wing's mass that
+ * followed its area is said to have. */
+static void test_compare_and_diff(void **state)
+{
+	static const char *const keys[] = { "stall_speed_m_s", "best_ld",
+		"static_margin", "takeoff_ground_roll_m", "span_m" };
+	struct session *s = *state;
+	double before[5], after[5];
+	const cJSON *e;
+	cJSON *root;
+
+	assert_int_equal(run(s, "diff"), CMD_ERROR);
+	expect_output("no design is open");
+	assert_int_equal(run(s, "open trainer"), CMD_OK);
+	assert_int_equal(run(s, "analyze --json"), CMD_OK);
+	for (int i = 0; i < 5; i++)
+		before[i] = json_figure(out.text, keys[i]);
+	assert_int_equal(run(s, "set wing span_m 3.4 --panel 2"), CMD_OK);
+	assert_int_equal(run(s, "analyze --json"), CMD_OK);
+	for (int i = 0; i < 5; i++)
+		after[i] = json_figure(out.text, keys[i]);
+
+	assert_int_equal(run(s, "diff --json"), CMD_OK);
+	root = cJSON_Parse(out.text);
+	assert_non_null(root);
+	for (int i = 0; i < 5; i++) {
+		e = compared(cJSON_GetObjectItemCaseSensitive(root, "figures"),
+		    keys[i], NULL, 0);
+		assert_non_null(e);
+		assert_true(number_of(e, "first") == before[i]);
+		assert_true(number_of(e, "second") == after[i]);
+	}
+	e = cJSON_GetObjectItemCaseSensitive(root, "parameters");
+	assert_int_equal(cJSON_GetArraySize(e), 2);
+	assert_int_equal(number_of(root, "parameters_differ"), 2);
+	e = compared(e, "span_m", "wing", 2);
+	assert_non_null(e);
+	assert_true(number_of(e, "first") == 3.0);
+	assert_true(number_of(e, "second") == 3.4);
+	e = compared(cJSON_GetObjectItemCaseSensitive(root, "parameters"),
+	    "mass_kg", "wing", 0);
+	assert_non_null(e);
+	assert_true(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(e,
+	    "follows_area")));
+	cJSON_Delete(root);
+
+	/* In words: the change and its effect, first to second. */
+	assert_int_equal(run(s, "diff"), CMD_OK);
+	expect_output("wing, panel 2 span (span_m)  3 m to 3.4 m, +0.4 m");
+	expect_output("its structure following its area");
+
+	/* A design against itself: nothing differs. */
+	assert_int_equal(run(s, "compare trainer trainer --json"), CMD_OK);
+	root = cJSON_Parse(out.text);
+	assert_int_equal(number_of(root, "parameters_differ"), 0);
+	assert_int_equal(number_of(root, "figures_differ"), 0);
+	cJSON_Delete(root);
+
+	/* Parts only one has, and the start of a mission. */
+	assert_int_equal(run(s, "compare trainer sailplane"), CMD_OK);
+	expect_output("an engine, 180 hp flat-four, fixed-pitch propeller, only "
+	    "in the first");
+	assert_int_equal(run(s, "compare start"), CMD_ERROR);
+	expect_output("no mission is on");
+	assert_int_equal(run(s, "compare nosuchdesign"), CMD_ERROR);
+}
+
 /* The mass and the flaps are conditions too: set once, every answer is
  * at them (the header, figures, why, the Now line, the flight and its
  * debrief), and a mass the parts already exceed is refused. */
@@ -1666,6 +1771,8 @@ int main(void)
 		cmocka_unit_test_setup_teardown(test_summary_and_keys, setup,
 		    teardown),
 		cmocka_unit_test_setup_teardown(test_conditions_mass_and_flaps, setup,
+		    teardown),
+		cmocka_unit_test_setup_teardown(test_compare_and_diff, setup,
 		    teardown),
 		cmocka_unit_test_setup_teardown(test_written_texts_in_units, setup,
 		    teardown),

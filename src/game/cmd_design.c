@@ -293,25 +293,37 @@ void cmd_conditions_airplane(struct session *s, const struct design *d,
 	cmd_load_mass(s, d, a, session_conditions(s)->mass, true);
 }
 
-void cmd_figures_now(struct session *s, const struct design *d,
-    const enum req_figure *f, int n, double *out)
+bool cmd_figures_at(struct session *s, const struct cmd_call *c,
+    const struct design *d, const enum req_figure *f, int n, double *out,
+    struct perf_conditions *pc)
 {
 	static struct perf_figures figs;
 	const struct clmax_table *t = session_clmax(s, NULL);
 	struct airplane_def a;
-	struct perf_conditions pc;
 	char err[256];
-	bool found;
+	bool found, asked = true;
 
+	if (d != NULL)
+		cmd_conditions_for(s, d, pc);
 	found = d != NULL && t != NULL && design_to_airplane(d, &a, NULL, err,
 	    sizeof err);
-	if (found) {
+	if (found && c != NULL)
+		asked = cmd_load_asked_mass(s, c, d, &a) &&
+		    cmd_conditions_of_call(s, c, d, pc);
+	else if (found)
 		cmd_conditions_airplane(s, d, &a);
-		cmd_conditions_for(s, d, &pc);
-		found = perf_figures(&a, t, &pc, &figs) == PHYS_OK;
-	}
+	found = found && asked && perf_figures(&a, t, pc, &figs) == PHYS_OK;
 	for (int i = 0; i < n; i++)
 		out[i] = found ? mission_figure_value(f[i], &figs, &a) : NAN;
+	return asked;
+}
+
+void cmd_figures_now(struct session *s, const struct design *d,
+    const enum req_figure *f, int n, double *out)
+{
+	struct perf_conditions pc;
+
+	cmd_figures_at(s, NULL, d, f, n, out, &pc);
 }
 
 double cmd_figure_now(struct session *s, const struct design *d,

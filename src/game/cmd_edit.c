@@ -401,6 +401,7 @@ enum cmd_status cmd_open(struct session *s, const struct cmd_call *c)
 	if (starter)
 		design_new_uid(&d);
 	session_open_design(s, &d, starter ? "" : real);
+	session_design_filed(s, real);
 	session_printf(s, "Opened %s (%s): %d parts.%s", d.name, path, d.n_parts,
 	    starter ? " It is a starter design: 'save' keeps your copy in your "
 	    "own folder." : "");
@@ -1189,16 +1190,9 @@ enum cmd_status cmd_set(struct session *s, const struct cmd_call *c)
 		snprintf(was, sizeof was, "%.4g", design_param_get(row, p));
 		*design_param_ref(row, p) = v;
 	} else {
-		double area = design_part_planform_area(p);
 		snprintf(was, sizeof was, "%.4g", design_param_get(row,
 		    &p->panels[s1][p0]));
-		for (int side = s0; side <= s1; side++)
-			for (int k = p0; k <= p1; k++)
-				*design_param_ref(row, &p->panels[side][k]) = v;
-		/* A surface's structure goes with its area, to first order: a
-		 * bigger wing is not free. */
-		if (area > 0.0 && design_part_planform_area(p) != area) {
-			p->mass_kg *= design_part_planform_area(p) / area;
+		if (design_set_panels(p, row, s0, s1, p0, p1, v)) {
 			report_format_in(s, p->mass_kg, Q_MASS, mass, sizeof mass);
 			snprintf(what, sizeof what, "Set the %s of '%s' to %s (%sit "
 			    "was %s); its mass follows its area, now %s.",

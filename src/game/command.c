@@ -87,6 +87,13 @@ static const struct cmd_option analyze_options[] = {
 	{ NULL, NULL, false, 0, 0, NULL, NULL },
 };
 
+static const struct cmd_option compare_options[] = {
+	FIGURE_CONDITION_OPTIONS,
+	{ "all", NULL, false, 0, 0, "", "list every figure, also those that "
+	  "are the same as shown" },
+	{ NULL, NULL, false, 0, 0, NULL, NULL },
+};
+
 static const struct cmd_option mission_options[] = {
 	{ "csv", NULL, false, 0, 0, "", "for 'mission grade': RFC 4180 CSV, a "
 	  "header row, then one row per design and requirement (file, login, "
@@ -337,6 +344,22 @@ static const struct cmd_entry table[] = {
 	  "short period, phugoid, roll, spiral and dutch roll at the cruise, "
 	  "stick fixed, each with what a pilot feels of it).",
 	  0, 1, cmd_figures, analyze_options, CMD_ARG_NONE, CMD_ARG_NONE,
+	  "looking at it" },
+	{ "compare", "A [B]",
+	  "two designs side by side",
+	  "Every figure of two designs at the same conditions, with the "
+	  "difference, then every value that differs between them, part by "
+	  "part and panel by panel. A and B are design files or names, or: "
+	  "open (the open design), saved (its file as last saved), start (the "
+	  "mission's start). With A alone, A against the open design. Lists "
+	  "only the figures that differ as shown; --all lists every one.",
+	  1, 2, cmd_compare, compare_options, CMD_ARG_DESIGN, CMD_ARG_DESIGN,
+	  "looking at it" },
+	{ "diff", "",
+	  "the open design against its saved file",
+	  "What 'compare saved' says: the open design's figures against its "
+	  "file's as last saved, and every value changed since.",
+	  0, 0, cmd_diff, compare_options, CMD_ARG_NONE, CMD_ARG_NONE,
 	  "looking at it" },
 	{ "conditions", CONDITIONS_USAGE,
 	  "field, day, wind, cruise, mass and flaps",

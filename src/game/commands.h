@@ -126,6 +126,12 @@ double cmd_figure_now(struct session *s, const struct design *d,
 /* The same for n figures, from one analysis, into out. */
 void cmd_figures_now(struct session *s, const struct design *d,
     const enum req_figure *f, int n, double *out);
+/* The same at the conditions of c's options over the session's (c NULL:
+ * the session's alone), which go into pc; false, said, for an option the
+ * design cannot take (a mass lighter than its parts, a bad --surface). */
+bool cmd_figures_at(struct session *s, const struct cmd_call *c,
+    const struct design *d, const enum req_figure *f, int n, double *out,
+    struct perf_conditions *pc);
 void cmd_requirement_bound(const struct report *r,
     const struct requirement *q, char *buf, size_t size);
 /* A value of q's figure as the report writes it ("27.4 m/s"). */
@@ -151,6 +157,10 @@ bool cmd_tutorial_passed(void);
 
 /* cmd_recover.c */
 enum cmd_status cmd_recover(struct session *s, const struct cmd_call *c);
+
+/* cmd_compare.c */
+enum cmd_status cmd_compare(struct session *s, const struct cmd_call *c);
+enum cmd_status cmd_diff(struct session *s, const struct cmd_call *c);
 
 /* cmd_plot.c */
 enum cmd_status cmd_plot(struct session *s, const struct cmd_call *c);

@@ -181,6 +181,9 @@ static const struct key_binding bindings[] = {
 	{ AREA_ANY, "o", ACT_OUTPUT, NULL, "the last answer in full", NULL },
 	{ AREA_ANY, "t", ACT_FLY, NULL,
 	  "the REMOVE BEFORE TAKEOFF tag, then the flight", "fly" },
+	{ AREA_ANY, "D", ACT_COMPARE, NULL, "under each figure that differs, "
+	  "its value in the saved file (or the mission's start); again: not",
+	  "diff" },
 	{ AREA_ANY, "B", ACT_BIG, NULL,
 	  "big digits for the selected figure, or small again", NULL },
 	{ AREA_ANY, "?", ACT_HELP, NULL, "every key", "keys" },

@@ -31,6 +31,10 @@ struct edit_state {
 	char recovered_from[4200];    /* the recovery file it came from; "" */
 	struct design *undo[UNDO_MAX], *redo[UNDO_MAX];
 	int n_undo, n_redo;
+	/* The design as its file holds it, last opened from or saved to
+	 * filed_path (NULL: it has none yet), for `diff`. */
+	struct design *filed;
+	char filed_path[4096];
 };
 
 struct session {
@@ -570,6 +574,7 @@ bool session_design_dirty(const struct session *s)
 static void clear_state(struct edit_state *e)
 {
 	free(e->design);
+	free(e->filed);
 	clear_steps(e->undo, &e->n_undo);
 	clear_steps(e->redo, &e->n_redo);
 	memset(e, 0, sizeof *e);
@@ -775,8 +780,25 @@ int session_undo_depth(const struct session *s, bool redo)
 	return redo ? s->cur.n_redo : s->cur.n_undo;
 }
 
+void session_design_filed(struct session *s, const char *path)
+{
+	if (s->cur.design == NULL)
+		return;
+	free(s->cur.filed);
+	s->cur.filed = copy_design(s->cur.design);
+	snprintf(s->cur.filed_path, sizeof s->cur.filed_path, "%s", path);
+}
+
+const struct design *session_design_as_filed(const struct session *s,
+    const char **path)
+{
+	*path = s->cur.filed_path;
+	return s->cur.filed;
+}
+
 void session_design_saved(struct session *s, const char *path)
 {
+	session_design_filed(s, path);
 	snprintf(s->cur.path, sizeof s->cur.path, "%s", path);
 	s->cur.dirty = false;
 	s->cur.recovered_from[0] = '\0';

@@ -336,6 +336,13 @@ void session_live_written(struct session *s, unsigned long generation);
 
 /* The design was saved to path. */
 void session_design_saved(struct session *s, const char *path);
+/* The open design is as the file at path holds it (just opened from it:
+ * a starter's too), kept for `diff` until the next save or open; the
+ * same back (NULL and "" when it has none: a new design, a mission's
+ * start, a recovered copy). */
+void session_design_filed(struct session *s, const char *path);
+const struct design *session_design_as_filed(const struct session *s,
+    const char **path);
 
 /* Files that failed to load are never written over by a save: noted here,
  * asked here, and forgotten once one loads. */

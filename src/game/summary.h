@@ -21,6 +21,9 @@ struct summary_row {
 	char missing[200];      /* "" or, when the figure cannot be found
 	                         * (its value says "not found"), why in words:
 	                         * the same as `analyze` says */
+	char was[48];           /* "" or, for the hangar's comparison, the
+	                         * value in the design compared with where it
+	                         * differs */
 };
 
 /* Which figures: the hangar's, or those a designer of a wing or tail, or

@@ -1023,19 +1023,6 @@ static bool panel_choice_differs(const struct design_panel *x,
 	    x->flap != y->flap;
 }
 
-/* Whether surface p's mass is its start s's scaled by its planform area:
- * the mass a surface's structure takes with its size (`set` scales it so),
- * not a change of its own. */
-static bool mass_follows_area(const struct design_part *s,
-    const struct design_part *p)
-{
-	double a0 = design_part_planform_area(s), a1 = design_part_planform_area(p);
-
-	return (PART_SURFACES & PART_BIT(p->type)) && a0 > 0.0 &&
-	    fabs(p->mass_kg - s->mass_kg * a1 / a0) <= 1e-6 * fmax(1.0,
-	    p->mass_kg);
-}
-
 /* Whether part-wide parameter t of p differs from its start s's: a change
  * of the player's (a surface's mass that only followed its area is none). */
 static bool param_changed(const struct design_param *t,
@@ -1043,7 +1030,7 @@ static bool param_changed(const struct design_param *t,
 {
 	return t->scope == PARAM_PART && design_param_applies(t, p) &&
 	    design_param_get(t, s) != design_param_get(t, p) &&
-	    !(strcmp(t->key, "mass_kg") == 0 && mass_follows_area(s, p));
+	    !(strcmp(t->key, "mass_kg") == 0 && design_mass_follows_area(s, p));
 }
 
 /* How many of part p's values differ from s's, each key once. */
@@ -1249,7 +1236,7 @@ static void part_breaches(const struct mission *m,
 		return;
 	}
 	/* Panels first: a mass that only followed the area is not a change
-	 * of its own (mass_follows_area()). */
+	 * of its own (design_mass_follows_area()). */
 	if ((PART_SURFACES & PART_BIT(p->type)) &&
 	    !panels_ok(m, s, p, why, sizeof why))
 		breach(b, why);

@@ -369,6 +369,43 @@ double design_part_planform_area(const struct design_part *p)
 	return a;
 }
 
+double design_param_step(const struct design_param *p, double v)
+{
+	double size = fabs(v);
+
+	if (strcmp(p->unit, "deg") == 0)
+		return 1.0;
+	if (size < 1e-9)
+		size = fmax((p->max - p->min) / 100.0, 1e-3);
+	return pow(10.0, floor(log10(size))) / 10.0;
+}
+
+bool design_set_panels(struct design_part *p, const struct design_param *row,
+    int s0, int s1, int p0, int p1, double v)
+{
+	double area = design_part_planform_area(p);
+
+	for (int side = s0; side <= s1; side++)
+		for (int k = p0; k <= p1; k++)
+			*design_param_ref(row, &p->panels[side][k]) = v;
+	if (area > 0.0 && design_part_planform_area(p) != area) {
+		p->mass_kg *= design_part_planform_area(p) / area;
+		return true;
+	}
+	return false;
+}
+
+bool design_mass_follows_area(const struct design_part *was,
+    const struct design_part *now)
+{
+	double a0 = design_part_planform_area(was);
+	double a1 = design_part_planform_area(now);
+
+	return (PART_SURFACES & PART_BIT(now->type)) && a0 > 0.0 &&
+	    fabs(now->mass_kg - was->mass_kg * a1 / a0) <= 1e-6 * fmax(1.0,
+	    now->mass_kg);
+}
+
 double design_max_takeoff_mass(const struct design *d)
 {
 	return d->operations.stated[DESIGN_OP_MAX_MASS] ?

@@ -228,6 +228,12 @@ const struct design_param *design_param_find(const char *key,
  * a key that is not one. */
 const char *design_param_unit(const char *key);
 
+/* One step of a slider for parameter p at value v: a degree for angles,
+ * else a round tenth of v's size (0.1 for a span of 5.2 m, 0.01 for a
+ * taper of 0.7), a hundredth of its range for a value of 0. A designer
+ * takes it when it opens and keeps it, so the steps are even. */
+double design_param_step(const struct design_param *p, double v);
+
 /* Whether parameter p belongs on this part. */
 bool design_param_applies(const struct design_param *p,
     const struct design_part *part);
@@ -328,6 +334,19 @@ bool design_part_centroid(const struct design *d, int i, double out[3]);
 
 /* A surface part's planform area, both sides (m^2); 0 for other parts. */
 double design_part_planform_area(const struct design_part *p);
+
+/* Whether surface now's mass is was's scaled by its planform area: the
+ * mass a surface's structure takes with its size (`set` scales it so),
+ * not a change of its own. */
+bool design_mass_follows_area(const struct design_part *was,
+    const struct design_part *now);
+
+/* Sets panel parameter row to v on panels p0 to p1 (from 0) of sides s0
+ * to s1 of surface p, and scales p's mass with its planform area, as a
+ * surface's structure goes with it to first order (a bigger wing is not
+ * free); whether the mass followed. */
+bool design_set_panels(struct design_part *p, const struct design_param *row,
+    int s0, int s1, int p0, int p1, double v);
 
 /* The maximum takeoff mass d states, kg; 0 when it states none. */
 double design_max_takeoff_mass(const struct design *d);

@@ -330,6 +330,27 @@ void tui_run_quietly(struct tui *t, char lines[][TUI_PROMPT_MAX], int n,
 	t->dirty = true;
 }
 
+/* 'D': each figure beside the saved file's, or not; said either way. */
+static void compare_key(struct tui *t)
+{
+	const char *what;
+
+	if (!t->compare && hangar_compared_design(t, &what) == NULL) {
+		tui_say_error(t, "Nothing to compare with: the design has no file "
+		    "yet ('s' saves it), and no mission is on.");
+		return;
+	}
+	t->compare = !t->compare;
+	hangar_refresh_figures(t);
+	hangar_compared_design(t, &what);
+	tui_say(t, !t->compare ? "The figures alone again." :
+	    strcmp(what, "saved") == 0 ? "Under each figure that differs: its "
+	    "value in the saved file. D again hides them; ':diff' says every "
+	    "figure and value that differs." : "Under each figure that differs: "
+	    "its value at the mission's start. D again hides them; ':compare "
+	    "start' says every figure and value that differs.");
+}
+
 /* The selected part's id, or "". */
 static const char *selected_part(const struct tui *t)
 {
@@ -495,6 +516,9 @@ static void do_binding(struct tui *t, const struct key_binding *b)
 		break;
 	case ACT_BIG:
 		t->big = !t->big;
+		break;
+	case ACT_COMPARE:
+		compare_key(t);
 		break;
 	case ACT_FLY:
 		flight_screen(t);

@@ -43,6 +43,7 @@
 struct row {
 	const struct design_param *param;
 	const char *word;
+	double step;    /* of its slider, set when the designer opens: even */
 };
 
 struct designer {
@@ -90,11 +91,27 @@ static const struct design_part *part_of(const struct designer *g)
 	return i >= 0 ? &d->parts[i] : NULL;
 }
 
-static void add_row(struct designer *g, const struct design_param *p,
-    const char *word)
+/* The size of parameter q on part p: its value, or on a surface's
+ * panels the largest, which a step is a tenth of. */
+static double size_of(const struct design_param *q,
+    const struct design_part *p)
+{
+	double size = 0.0;
+
+	if (q->scope == PARAM_PART)
+		return design_param_get(q, p);
+	for (int k = 0; k < p->n_panels[SIDE_RIGHT]; k++)
+		size = fmax(size, fabs(design_param_get(q,
+		    &p->panels[SIDE_RIGHT][k])));
+	return size;
+}
+
+static void add_row(struct designer *g, const struct design_part *p,
+    const struct design_param *q, const char *word)
 {
 	if (g->n_rows < ROWS_MAX)
-		g->rows[g->n_rows++] = (struct row){ p, word };
+		g->rows[g->n_rows++] = (struct row){ q, word,
+			q != NULL ? design_param_step(q, size_of(q, p)) : 0.0 };
 }
 
 /* The part's rows: its own numbers, its panels' numbers, then its words. */
@@ -106,23 +123,23 @@ static void build_rows(struct designer *g, const struct design_part *p)
 	g->n_rows = 0;
 	for (size_t i = 0; i < n; i++)
 		if (t[i].scope == PARAM_PART && design_param_applies(&t[i], p))
-			add_row(g, &t[i], NULL);
+			add_row(g, p, &t[i], NULL);
 	if (g->surface) {
 		for (size_t i = 0; i < n; i++)
 			if (t[i].scope == PARAM_PANEL && design_param_applies(&t[i], p))
-				add_row(g, &t[i], NULL);
-		add_row(g, NULL, "naca");
+				add_row(g, p, &t[i], NULL);
+		add_row(g, p, NULL, "naca");
 		if (p->type != PART_VTAIL)
-			add_row(g, NULL, "flap");
+			add_row(g, p, NULL, "flap");
 	}
 	if (p->type == PART_FUSELAGE) {
-		add_row(g, NULL, "nose_shape");
-		add_row(g, NULL, "tail_shape");
+		add_row(g, p, NULL, "nose_shape");
+		add_row(g, p, NULL, "tail_shape");
 	}
 	if (p->type == PART_ENGINE)
-		add_row(g, NULL, "fixed_pitch");
+		add_row(g, p, NULL, "fixed_pitch");
 	if (p->type == PART_GEAR)
-		add_row(g, NULL, "retractable");
+		add_row(g, p, NULL, "retractable");
 }
 
 /* The panel shown: the one selected, or the first when all are. */
@@ -191,19 +208,6 @@ static double slider_at(const struct design_param *p, double v)
 	if (p->min > 0.0 && p->max / p->min > 100.0)
 		return log(v / p->min) / log(p->max / p->min);
 	return (v - p->min) / (p->max - p->min);
-}
-
-/* One step of a slider from v: a round tenth of the value's size (0.1 for
- * a span of 5.2 m, 0.01 for a taper of 0.7), a degree for angles. */
-static double slider_step(const struct design_param *p, double v)
-{
-	double size = fabs(v);
-
-	if (strcmp(p->unit, "deg") == 0)
-		return 1.0;
-	if (size < 1e-9)
-		size = fmax((p->max - p->min) / 100.0, 1e-3);
-	return pow(10.0, floor(log10(size))) / 10.0;
 }
 
 /* --- Running commands on the copy ------------------------------------------ */
@@ -346,7 +350,7 @@ static void nudge(struct designer *g, int steps)
 		const void *where = r->param->scope == PARAM_PANEL ?
 		    (const void *)panel_of(g, p) : (const void *)p;
 		double v = design_param_get(r->param, where);
-		double step = slider_step(r->param, v);
+		double step = r->step;
 		double next = v + steps * step;
 		/* Round to the step, so steps land on tidy values. */
 		next = round(next / step) * step;

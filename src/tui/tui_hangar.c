@@ -128,7 +128,7 @@ static int parts_top(const struct tui *t, int rows)
  * cannot be found, wrapped. */
 static int figure_rows(const struct summary_row *r)
 {
-	int n = 1 + (r->cue != NULL);
+	int n = 1 + (r->cue != NULL) + (r->was[0] != '\0');
 
 	for (const char *p = r->missing; *p != '\0'; n++) {
 		p += tui_wrap(p, MISSING_W);
@@ -278,12 +278,53 @@ void hangar_select_newest(struct tui *t)
 	t->dirty = true;
 }
 
+/* The design the figures are compared with: the open one's file as
+ * last opened or saved, else the mission's start; NULL for none, its
+ * name in words into what. */
+const struct design *hangar_compared_design(const struct tui *t,
+    const char **what)
+{
+	const char *path;
+	const struct design *d = session_design_as_filed(t->s, &path);
+	const struct mission *m = session_mission(t->s);
+
+	*what = "saved";
+	if (d == NULL && m != NULL) {
+		*what = "start";
+		d = &m->start;
+	}
+	return d;
+}
+
+/* Under each figure, its value in the design compared with, where the
+ * two differ as shown. */
+static void compare_figures(struct tui *t)
+{
+	static struct summary_row was[SUMMARY_ROWS_MAX];
+	const char *what;
+	const struct design *base = hangar_compared_design(t, &what);
+	char why[256];
+	int n;
+
+	t->compare_what = what;
+	if (!t->compare || base == NULL)
+		return;
+	n = summary_rows(t->s, base, was, why, sizeof why);
+	for (int i = 0; i < t->n_figs; i++)
+		for (int k = 0; k < n; k++)
+			if (strcmp(t->figs[i].label, was[k].label) == 0 &&
+			    strcmp(t->figs[i].value, was[k].value) != 0)
+				snprintf(t->figs[i].was, sizeof t->figs[i].was, "%s",
+				    was[k].value);
+}
+
 void hangar_refresh_figures(struct tui *t)
 {
 	const struct mission *m = session_mission(t->s);
 
 	t->n_figs = summary_rows(t->s, NULL, t->figs, t->figs_why,
 	    sizeof t->figs_why);
+	compare_figures(t);
 	t->mission_met = -1;
 	if (m != NULL && session_design(t->s) != NULL) {
 		static struct req_result res[MISSION_REQUIREMENTS_MAX];
@@ -368,7 +409,9 @@ static void draw_figures(struct tui *t)
 	int rows = getmaxy(t->figures) - 2;
 
 	werase(t->figures);
-	frame(t, t->figures, "Figures", t->focus == AREA_FIGURES);
+	frame(t, t->figures, !t->compare ? "Figures" :
+	    strcmp(t->compare_what, "saved") == 0 ? "Figures, and saved" :
+	    "Figures, and at start", t->focus == AREA_FIGURES);
 	if (t->big && t->n_figs > 0) {
 		int used = draw_big(t, 1);
 		for (int i = 0, y = 1 + used; i < t->n_figs && y <= rows; i++, y++)
@@ -402,6 +445,12 @@ static void draw_figures(struct tui *t)
 		y++;
 		if (sel)
 			wattroff(t->figures, A_REVERSE);
+		if (r->was[0] != '\0') {
+			if (y >= 1 && y <= rows)
+				mvwprintw(t->figures, y, 3, "%-12.12s %.*s", t->compare_what,
+				    FIGURES_W - 19, r->was);
+			y++;
+		}
 		if (r->cue != NULL && y < 1) {
 			y++;
 		} else if (r->cue != NULL && y <= rows) {

@@ -38,6 +38,8 @@ struct tui {
 	bool text_utf8;   /* the terminal's locale takes UTF-8 text */
 	bool gone;        /* killed, hung up, or the terminal lost */
 	bool big;         /* the selected figure in big digits */
+	bool compare;     /* each figure beside the saved file's (`diff`) */
+	const char *compare_what;   /* the row's word: "saved", "start" */
 	int fps;             /* of the flight display */
 	int w, h;
 	bool too_small;
@@ -86,6 +88,11 @@ bool tui_wait_for_room(struct tui *t, const char *waiting);
  * screen in place of old (NULL: none), reading keys every delay_ms. */
 WINDOW *tui_full_window(struct tui *t, WINDOW *old, int delay_ms);
 void hangar_refresh_figures(struct tui *t);
+/* What the figures are compared with under 'D': the open design's file
+ * as last opened or saved, else the mission's start (*what "saved" or
+ * "start"); NULL when there is neither. */
+const struct design *hangar_compared_design(const struct tui *t,
+    const char **what);
 /* Puts the cursor where it belongs when nothing else has it, the focused
  * item, and returns that window: keys are read there. */
 WINDOW *hangar_place_cursor(struct tui *t);

@@ -29,6 +29,12 @@ wait_for "Right moves the part aft, and the figures follow" \
     "static margin 28.7 % MAC"
 wait_for "the change is said" "static margin 28.7 % MAC, stall"
 wait_for "the title says it is not saved" "Trainer (not saved)"
+keys D
+wait_for "D puts the file's value under each figure that differs" \
+    "│  saved        23.5 % MAC   │$"
+wait_for "...and names what it compares with" "Figures, and saved"
+keys D
+wait_for "D again: the figures alone" "┌ Figures ─"
 keys u
 wait_for "u undoes it" "static margin 23.5 % MAC"
 
