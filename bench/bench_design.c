@@ -23,6 +23,7 @@
 #include <unistd.h>
 
 #include "../src/game/command.h"
+#include "../src/game/sensitivity.h"
 #include "../src/game/summary.h"
 #include "../src/physics/airfoil.h"
 #include "../src/render/views.h"
@@ -241,6 +242,31 @@ static void bench_edit(void)
 	session_destroy(s);
 }
 
+/* `sensitivity` for the trainer: every number of it stepped once and its
+ * headline figures found again; and one step against one figure, what a
+ * designer would show beside its slider. */
+static void bench_sensitivity(void)
+{
+	static struct sensitivity sv;
+	struct session *s = session_create("data");
+	const int n = 3;
+	double t0;
+
+	session_set_output(s, drop_line, NULL);
+	session_set_read_only(s, true);
+	if (cmd_run_line(s, "open trainer") != CMD_OK)
+		die("cannot open the trainer");
+	t0 = now_s();
+	for (int i = 0; i < n; i++)
+		if (!sensitivity_find(s, NULL, session_design(s), -1, false, &sv))
+			die("the sensitivity failed");
+	printf("the trainer's sensitivity, %d parameters by %d figures: %.3g "
+	    "ms\n", sv.n_knobs, sv.n_figures, 1e3 * (now_s() - t0) / n);
+	printf("one parameter's step against its figures: %.3g ms\n",
+	    1e3 * (now_s() - t0) / n / (sv.n_knobs + 1));
+	session_destroy(s);
+}
+
 /* One step of a slider in the wing designer, without the terminal: the
  * `set` on the designer's copy (verbosity 0, as the designer runs it), the
  * figures it shows, and the drawings it redraws (the wing from above and
@@ -375,6 +401,7 @@ int main(int argc, char **argv)
 	bench_load();
 	bench_analysis();
 	bench_edit();
+	bench_sensitivity();
 	bench_designer_step();
 	bench_duplicate_keys();
 	bench_starters();

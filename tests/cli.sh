@@ -70,6 +70,9 @@ check "compare two designs" 0 "best lift-to-drag ratio *12.3 to 29.9" "" -- \
 check "compare as JSON" 0 '"parameters_differ":' "" -- compare trainer \
     sailplane --json
 check "diff needs an open design" 1 "" "no design is open" -- diff
+check "sensitivity of a starter" 0 "wing, panel 1 root chord *a step up, +0.1 m" \
+    "" -- sensitivity trainer stall_speed_m_s
+check "sensitivity as JSON" 0 '"per_unit":' "" -- sensitivity sailplane --json
 check "a Selig airfoil file" 0 "^NACA 2412$" "" -- airfoil 2412
 check "simulate a flight" 0 "why it ended" "" -- simulate trainer --duration 30 --trace "$tmp/t.csv"
 # A random airplane of make soak's that rolls into the ground: the reason

@@ -1319,6 +1319,61 @@ static void test_compare_and_diff(void **state)
 	assert_int_equal(run(s, "compare nosuchdesign"), CMD_ERROR);
 }
 
+/* `sensitivity`: a step's effect is what `set` of that step does to the
+ * figure, to the digit; its size agrees with V_s = sqrt(2 W / (rho S
+ * C_L,max)), dV/V = -dS / 2S (Anderson, Introduction to Flight, 5.19),
+ * within 25 % (C_L,max moves a little with the panel too); and in a
+ * mission only its allowed changes are stepped, a tenth of their range. */
+static void test_sensitivity(void **state)
+{
+	struct session *s = *state;
+	const cJSON *e, *list;
+	cJSON *root;
+	double before, after, step, area, per_step = NAN;
+
+	assert_int_equal(run(s, "sensitivity"), CMD_ERROR);
+	assert_int_equal(run(s, "open trainer"), CMD_OK);
+	assert_int_equal(run(s, "sensitivity stall_speed_m_s --json"), CMD_OK);
+	root = cJSON_Parse(out.text);
+	assert_non_null(root);
+	e = compared(cJSON_GetObjectItemCaseSensitive(root, "parameters"),
+	    "span_m", "wing", 1);
+	assert_non_null(e);
+	step = number_of(e, "step");
+	assert_true(step == 0.1);
+	cJSON_ArrayForEach(list, cJSON_GetObjectItemCaseSensitive(e, "effects"))
+		per_step = number_of(list, "per_step");
+	cJSON_Delete(root);
+
+	assert_int_equal(run(s, "analyze --json"), CMD_OK);
+	before = json_figure(out.text, "stall_speed_m_s");
+	area = json_figure(out.text, "wing_area_m2");
+	assert_int_equal(run(s, "set wing span_m 2.6 --panel 1"), CMD_OK);
+	assert_int_equal(run(s, "analyze --json"), CMD_OK);
+	after = json_figure(out.text, "stall_speed_m_s");
+	assert_true(fabs(per_step - (after - before)) < 1e-9);
+	/* Both sides: 2 x 0.1 m of the 1.63 m chord. */
+	assert_true(fabs(per_step / (-before * 2 * 0.1 * 1.63 / (2 * area)) -
+	    1.0) < 0.25);
+
+	assert_int_equal(run(s, "mission start tip-stall"), CMD_OK);
+	assert_int_equal(run(s, "sensitivity --json"), CMD_OK);
+	root = cJSON_Parse(out.text);
+	cJSON_ArrayForEach(e, cJSON_GetObjectItemCaseSensitive(root,
+	    "parameters")) {
+		assert_string_equal(cJSON_GetObjectItemCaseSensitive(e,
+		    "part")->valuestring, "wing");
+		assert_int_equal(number_of(e, "panel"), 2);
+	}
+	e = compared(cJSON_GetObjectItemCaseSensitive(root, "parameters"),
+	    "twist_deg", "wing", 2);
+	assert_non_null(e);
+	assert_true(fabs(fabs(number_of(e, "step")) - 1.2) < 1e-12);
+	cJSON_Delete(root);
+	assert_int_equal(run(s, "sensitivity no_such_figure"), CMD_ERROR);
+	expect_output("mission figures");
+}
+
 /* The mass and the flaps are conditions too: set once, every answer is
  * at them (the header, figures, why, the Now line, the flight and its
  * debrief), and a mass the parts already exceed is refused. */
@@ -1774,6 +1829,7 @@ int main(void)
 		    teardown),
 		cmocka_unit_test_setup_teardown(test_compare_and_diff, setup,
 		    teardown),
+		cmocka_unit_test_setup_teardown(test_sensitivity, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_written_texts_in_units, setup,
 		    teardown),
 		cmocka_unit_test_setup_teardown(test_mission_judged_in_flight, setup,

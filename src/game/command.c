@@ -355,6 +355,20 @@ static const struct cmd_entry table[] = {
 	  "only the figures that differ as shown; --all lists every one.",
 	  1, 2, cmd_compare, compare_options, CMD_ARG_DESIGN, CMD_ARG_DESIGN,
 	  "looking at it" },
+	{ "sensitivity", "[FIGURE] [DESIGN]",
+	  "what one step of each parameter does",
+	  "What one step of each parameter does to the figures: every "
+	  "parameter the mission allows to change (without one, every number "
+	  "of the design), stepped as its slider steps (a tenth of the "
+	  "mission's range where it sets one), against the figures the "
+	  "mission requires (without one, the headline figures), the largest "
+	  "first. With FIGURE (a key of 'mission figures'), that figure alone, "
+	  "with its rate per unit and its sense in words. With DESIGN (a file "
+	  "or a name), that design's every number instead of the open one's. "
+	  "Figures a flight would give are their estimates, so the "
+	  "differences are smooth.",
+	  0, 2, cmd_sensitivity, analyze_options, CMD_ARG_NONE, CMD_ARG_DESIGN,
+	  "looking at it" },
 	{ "diff", "",
 	  "the open design against its saved file",
 	  "What 'compare saved' says: the open design's figures against its "

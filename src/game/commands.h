@@ -162,6 +162,9 @@ enum cmd_status cmd_recover(struct session *s, const struct cmd_call *c);
 enum cmd_status cmd_compare(struct session *s, const struct cmd_call *c);
 enum cmd_status cmd_diff(struct session *s, const struct cmd_call *c);
 
+/* cmd_sensitivity.c */
+enum cmd_status cmd_sensitivity(struct session *s, const struct cmd_call *c);
+
 /* cmd_plot.c */
 enum cmd_status cmd_plot(struct session *s, const struct cmd_call *c);
 
