@@ -318,6 +318,24 @@ bool cmd_figures_at(struct session *s, const struct cmd_call *c,
 	return asked;
 }
 
+void cmd_slug_of(const char *name, char *out, size_t size)
+{
+	size_t n = 0;
+
+	for (const char *p = name; *p != '\0' && n + 1 < size; p++) {
+		char ch = *p;
+		if (ch >= 'A' && ch <= 'Z')
+			ch = (char)(ch - 'A' + 'a');
+		if ((ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9'))
+			out[n++] = ch;
+		else if (n > 0 && out[n - 1] != '-')
+			out[n++] = '-';
+	}
+	while (n > 0 && out[n - 1] == '-')
+		n--;
+	out[n] = '\0';
+}
+
 void cmd_figures_now(struct session *s, const struct design *d,
     const enum req_figure *f, int n, double *out)
 {

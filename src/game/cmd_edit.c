@@ -409,26 +409,6 @@ enum cmd_status cmd_open(struct session *s, const struct cmd_call *c)
 	return CMD_OK;
 }
 
-/* A file name from a design's name: lower case, letters and digits, the
- * rest as '-'; "" when nothing of it is left. */
-static void slug_of(const char *name, char *out, size_t size)
-{
-	size_t n = 0;
-
-	for (const char *p = name; *p != '\0' && n + 1 < size; p++) {
-		char ch = *p;
-		if (ch >= 'A' && ch <= 'Z')
-			ch = (char)(ch - 'A' + 'a');
-		if ((ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9'))
-			out[n++] = ch;
-		else if (n > 0 && out[n - 1] != '-')
-			out[n++] = '-';
-	}
-	while (n > 0 && out[n - 1] == '-')
-		n--;
-	out[n] = '\0';
-}
-
 /* Where `save [TARGET]` writes: a path as given, a bare name in the
  * player's folder, or (no target) where the design came from, else a
  * name made from the design's. */
@@ -453,7 +433,7 @@ static bool save_target(struct session *s, const struct cmd_call *c,
 		return true;
 	}
 	if (name == NULL) {
-		slug_of(d->name, slug, sizeof slug);
+		cmd_slug_of(d->name, slug, sizeof slug);
 		if (slug[0] == '\0') {
 			session_errorf(s, "the name '%s' gives no file name (it keeps "
 			    "only letters a-z and digits): 'save NAME' says which",

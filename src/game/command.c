@@ -94,6 +94,15 @@ static const struct cmd_option compare_options[] = {
 	{ NULL, NULL, false, 0, 0, NULL, NULL },
 };
 
+static const struct cmd_option export_options[] = {
+	{ "to", "PATH", true, 0, 0, "", "write PATH.avl and PATH.mass (and "
+	  "PATH-nacaCODE.dat for each 5-digit section), or PATH.xml and a "
+	  "PATH-nacaCODE.dat for each section, instead of the design's name "
+	  "in your exports folder; a file there that rbt did not write is "
+	  "never replaced" },
+	{ NULL, NULL, false, 0, 0, NULL, NULL },
+};
+
 static const struct cmd_option mission_options[] = {
 	{ "csv", NULL, false, 0, 0, "", "for 'mission grade': RFC 4180 CSV, a "
 	  "header row, then one row per design and requirement (file, login, "
@@ -368,6 +377,20 @@ static const struct cmd_entry table[] = {
 	  "Figures a flight would give are their estimates, so the "
 	  "differences are smooth.",
 	  0, 2, cmd_sensitivity, analyze_options, CMD_ARG_NONE, CMD_ARG_DESIGN,
+	  "looking at it" },
+	{ "export", "avl|xflr5 [DESIGN]",
+	  "a design's files for AVL or XFLR5",
+	  "Writes a design (or the open one) for AVL: its geometry file and "
+	  "mass file, as AVL's documentation defines them (each panel of each "
+	  "wing, tail and fin a SURFACE with its sections, NACA 4-digit by "
+	  "name and others as coordinate files beside it, its flap, aileron, "
+	  "elevator and rudder; the reference area, chord and span and the "
+	  "centre of mass of rbt's figures; each part's mass and inertias); "
+	  "or for XFLR5 6: the plane XML its own writer makes (each lifting "
+	  "part a wing with its sections, tilt and mass, every other mass a "
+	  "point) and each section's coordinates. The fuselage is left out as "
+	  "a shape in both. Into your exports folder, or --to PATH.",
+	  1, 2, cmd_export, export_options, CMD_ARG_NONE, CMD_ARG_DESIGN,
 	  "looking at it" },
 	{ "diff", "",
 	  "the open design against its saved file",

@@ -165,6 +165,9 @@ enum cmd_status cmd_diff(struct session *s, const struct cmd_call *c);
 /* cmd_sensitivity.c */
 enum cmd_status cmd_sensitivity(struct session *s, const struct cmd_call *c);
 
+/* cmd_export.c */
+enum cmd_status cmd_export(struct session *s, const struct cmd_call *c);
+
 /* cmd_plot.c */
 enum cmd_status cmd_plot(struct session *s, const struct cmd_call *c);
 
@@ -233,6 +236,10 @@ bool cmd_load_design(struct session *s, const char *arg, struct design *d,
 /* The starter designs' names, sorted and comma-separated ("bizjet,
  * trainer"), from the data directory's designs/. */
 void cmd_starter_names(struct session *s, char *buf, size_t size);
+
+/* A file name from a design's name: lower case, letters and digits, the
+ * rest as '-'; "" when nothing of it is left. */
+void cmd_slug_of(const char *name, char *out, size_t size);
 
 /* v in plain digits, to four significant figures and no exponent: 3600,
  * 0.008333, 12.5. */

@@ -1081,6 +1081,17 @@ bool design_part_centroid(const struct design *d, int i, double out[3])
 	return true;
 }
 
+bool design_part_mass(const struct design *d, int i, struct mass_props *out)
+{
+	struct airplane_def a = airplane_default_def();
+	struct design_map map;
+
+	if (i < 0 || i >= d->n_parts)
+		return false;
+	add_part(&d->parts[i], i, &a, &map);
+	return mass_properties(&a, out) == PHYS_OK;
+}
+
 void design_airplane_keep_part(struct airplane_def *a,
     const struct design_map *map, int i)
 {

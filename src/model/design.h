@@ -332,6 +332,12 @@ bool design_id_valid(const char *id);
  * the rest. False for an index out of range. */
 bool design_part_centroid(const struct design *d, int i, double out[3]);
 
+struct mass_props;
+/* Part i alone, as the physics spreads its mass: its mass (a tank's with
+ * its fuel), centre of mass and inertias about it (mass.h); false for an
+ * index out of range or a part of no mass. */
+bool design_part_mass(const struct design *d, int i, struct mass_props *out);
+
 /* A surface part's planform area, both sides (m^2); 0 for other parts. */
 double design_part_planform_area(const struct design_part *p);
 
