@@ -70,6 +70,10 @@ check "compare two designs" 0 "best lift-to-drag ratio *12.3 to 29.9" "" -- \
 check "compare as JSON" 0 '"parameters_differ":' "" -- compare trainer \
     sailplane --json
 check "diff needs an open design" 1 "" "no design is open" -- diff
+check "export for AVL" 0 "^  geometry *$tmp/t.avl" "" -- export avl trainer \
+    --to "$tmp/t"
+check "export for XFLR5" 0 "^  plane *$tmp/t.xml" "" -- export xflr5 trainer \
+    --to "$tmp/t"
 check "sensitivity of a starter" 0 "wing, panel 1 root chord *a step up, +0.1 m" \
     "" -- sensitivity trainer stall_speed_m_s
 check "sensitivity as JSON" 0 '"per_unit":' "" -- sensitivity sailplane --json
@@ -80,6 +84,11 @@ check "simulate a flight" 0 "why it ended" "" -- simulate trainer --duration 30 
 # levelled before it was read.
 check "analyze's JSON has the spanload" 0 '"spanload":' "" -- analyze trainer --json
 check "plot spanload" 0 "o where the stall starts" "" -- plot spanload trainer
+check "the polar's tangent from the origin" 0 \
+    ". the line from the origin that touches it: best L/D" "" -- \
+    plot polar trainer
+check "the lift curve's peak" 0 "X its peak: C_L,max, elevator neutral" "" \
+    -- plot lift trainer
 check "analyze's JSON has the stability derivatives" 0 \
     '"yaw_moment_beta_per_rad":' "" -- analyze trainer --json
 sed '/"id": "fin"/,/^\t\t}, {/d' data/designs/trainer.json >"$tmp/finless.json"

@@ -87,6 +87,29 @@ static int curve_of(struct plot_input *in, struct perf_point *pts)
 	    hi, CURVE_POINTS, pts) == PHYS_OK ? CURVE_POINTS : 0;
 }
 
+/* The line from the origin whose slope is the best lift-to-drag ratio:
+ * it touches the polar where C_L/C_D is greatest. Drawn up to the
+ * polar's highest C_L. */
+static void tangent(const struct plot_input *in, struct plot *p)
+{
+	const struct plot_series *r = &p->series[0];
+	struct plot_series *t = &p->series[p->n_series];
+	double top = 0.0;
+
+	if (!isfinite(in->f.best_ld) || in->f.best_ld <= 0.0 || r->n == 0)
+		return;
+	for (int i = 0; i < r->n; i++)
+		top = fmax(top, r->y[i]);
+	t->name = "the line from the origin that touches it: best L/D";
+	t->mark = '.';
+	t->n = 0;
+	for (int i = 0; i <= CURVE_POINTS; i++, t->n++) {
+		t->y[t->n] = top * i / CURVE_POINTS;
+		t->x[t->n] = t->y[t->n] / in->f.best_ld;
+	}
+	p->n_series++;
+}
+
 static void polar(struct plot_input *in, struct plot *p)
 {
 	static struct perf_point pts[CURVE_POINTS];
@@ -104,6 +127,7 @@ static void polar(struct plot_input *in, struct plot *p)
 			r->x[r->n] = pts[i].cd;
 			r->y[r->n++] = pts[i].cl;
 		}
+	tangent(in, p);
 }
 
 static void power(struct plot_input *in, struct plot *p)
@@ -166,6 +190,27 @@ static void spanload(struct plot_input *in, struct plot *p)
 	}
 }
 
+/* The lift curve's peak, C_L,max with the elevator neutral, as a point
+ * of its own. */
+static void peak_mark(struct plot *p)
+{
+	const struct plot_series *r = &p->series[0];
+	struct plot_series *m = &p->series[p->n_series];
+	int top = 0;
+
+	if (r->n == 0)
+		return;
+	for (int i = 1; i < r->n; i++)
+		if (r->y[i] > r->y[top])
+			top = i;
+	m->name = "its peak: C_L,max, elevator neutral";
+	m->mark = 'X';
+	m->x[0] = r->x[top];
+	m->y[0] = r->y[top];
+	m->n = 1;
+	p->n_series++;
+}
+
 static void lift(struct plot_input *in, struct plot *p)
 {
 	struct atmo_state at;
@@ -202,6 +247,7 @@ static void lift(struct plot_input *in, struct plot *p)
 			p->x_mark = res.alpha_stall_rad * 180.0 / M_PI;
 	}
 	p->x_mark_name = "the wing's stall angle";
+	peak_mark(p);
 }
 
 static void drag_bars(struct plot_input *in, struct bars *b)

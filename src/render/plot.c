@@ -164,6 +164,11 @@ void describe_plot(const struct plot *p, char *buf, size_t size)
 		}
 		if (first < 0)
 			continue;
+		if (first == last) {
+			add(buf, size, " %s (%c): %s at %s.", r->name, r->mark,
+			    with_unit(r->y[first], yu), with_unit(r->x[first], xu));
+			continue;
+		}
 		add(buf, size, " %s (%c) runs from %s at %s to %s at %s; highest "
 		    "%s at %s, lowest %s at %s.", r->name, r->mark,
 		    with_unit(r->y[first], yu), with_unit(r->x[first], xu),
