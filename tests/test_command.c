@@ -1374,6 +1374,52 @@ static void test_sensitivity(void **state)
 	expect_output("mission figures");
 }
 
+/* All panels as one: the spans scale to the total asked, the angles
+ * shift, differences kept; it is one change of the mission's budget. */
+static void test_panels_together(void **state)
+{
+	struct session *s = *state;
+	const struct design *d;
+	const struct design_part *w;
+	struct mission_spent spent;
+
+	assert_int_equal(run(s, "open trainer"), CMD_OK);
+	assert_int_equal(run(s, "set wing span_m 6.6 --panel all --together"),
+	    CMD_OK);
+	expect_output("to a total of 6.6 m (it was 5.5 m)");
+	expect_output("each panel's span times 1.2");
+	d = session_design(s);
+	w = &d->parts[design_find_part(d, "wing")];
+	assert_true(fabs(w->panels[SIDE_RIGHT][0].span_m - 3.0) < 1e-9);
+	assert_true(fabs(w->panels[SIDE_RIGHT][1].span_m - 3.6) < 1e-9);
+	assert_true(fabs(w->panels[SIDE_LEFT][1].span_m - 3.6) < 1e-9);
+	assert_int_equal(run(s, "set wing twist_deg 0.25 --panel all --together"),
+	    CMD_OK);
+	d = session_design(s);
+	w = &d->parts[design_find_part(d, "wing")];
+	assert_true(fabs(w->panels[SIDE_RIGHT][1].twist_deg - -1.25) < 1e-9);
+	/* Beyond a panel's range: nothing is set. */
+	assert_int_equal(run(s, "set wing twist_deg -9.5 --panel all "
+	    "--together"), CMD_ERROR);
+	expect_output("panel 2's twist would be -11");
+	assert_int_equal(run(s, "set wing twist_deg 9.5 --panel 1 --together"),
+	    CMD_ERROR);
+	expect_output("--together goes with --panel all");
+
+	assert_int_equal(run(s, "mission start stubby-wing"), CMD_OK);
+	d = session_design(s);
+	w = &d->parts[design_find_part(d, "wing")];
+	if (w->n_panels[SIDE_RIGHT] > 1) {
+		char line[96];
+		snprintf(line, sizeof line, "set wing span_m %g --panel all "
+		    "--together", w->panels[SIDE_RIGHT][0].span_m +
+		    w->panels[SIDE_RIGHT][1].span_m + 0.2);
+		assert_int_equal(run(s, line), CMD_OK);
+		mission_budget_spent(session_mission(s), session_design(s), &spent);
+		assert_int_equal(spent.changes, 1);
+	}
+}
+
 /* The mass and the flaps are conditions too: set once, every answer is
  * at them (the header, figures, why, the Now line, the flight and its
  * debrief), and a mass the parts already exceed is refused. */
@@ -1830,6 +1876,8 @@ int main(void)
 		cmocka_unit_test_setup_teardown(test_compare_and_diff, setup,
 		    teardown),
 		cmocka_unit_test_setup_teardown(test_sensitivity, setup, teardown),
+		cmocka_unit_test_setup_teardown(test_panels_together, setup,
+		    teardown),
 		cmocka_unit_test_setup_teardown(test_written_texts_in_units, setup,
 		    teardown),
 		cmocka_unit_test_setup_teardown(test_mission_judged_in_flight, setup,

@@ -1124,6 +1124,63 @@ static bool set_word(struct session *s, struct design_part *p,
 }
 
 
+/* `set ... --panel all --together`: every panel of sides s0 to s1 moved
+ * as one, their differences kept (the spans or chords scaled, the rest
+ * shifted), to v; what it did in words into what. */
+static bool set_together(struct session *s, struct design_part *p,
+    const struct design_param *row, int s0, int s1, double v, char *what,
+    size_t size)
+{
+	int n = p->n_panels[SIDE_RIGHT];
+	bool span = strcmp(row->key, "span_m") == 0;
+	bool scale = span || strcmp(row->key, "root_chord_m") == 0;
+	double was = 0.0, area = design_part_planform_area(p), by;
+	char typed[64], other[64], mass[64], how[96];
+
+	if (row->scope != PARAM_PANEL || n < 2) {
+		session_errorf(s, "--together moves a surface's panels as one: "
+		    "'%s' has %s", p->id, row->scope != PARAM_PANEL ? "no panels "
+		    "in this" : "one panel");
+		return false;
+	}
+	for (int k = 0; k < (span ? n : 1); k++)
+		was += design_param_get(row, &p->panels[SIDE_RIGHT][k]);
+	if (scale && was <= 0.0)
+		return false;
+	by = scale ? v / was : v - was;
+	for (int side = s0; side <= s1; side++)
+		for (int k = 0; k < p->n_panels[side]; k++) {
+			double *x = design_param_ref(row, &p->panels[side][k]);
+			double to = scale ? *x * by : *x + by;
+			if (to < row->min || to > row->max) {
+				session_errorf(s, "panel %d's %s would be %.4g %s, outside "
+				    "%g to %g: nothing was set", k + 1, row->label, to,
+				    row->unit, row->min, row->max);
+				return false;
+			}
+			*x = to;
+		}
+	report_typed(s, v, row->unit, typed, sizeof typed, other, sizeof other);
+	if (scale)
+		snprintf(how, sizeof how, "each panel's %s times %.4g", row->label,
+		    by);
+	else
+		snprintf(how, sizeof how, "each panel's %s %+.4g %s", row->label, by,
+		    row->unit);
+	snprintf(what, size, "Set the %s of '%s', all %d panels together, to "
+	    "%s%s%s%s (it was %.4g%s%s): %s, as one change", row->label, p->id,
+	    n, span ? "a total of " : "", typed, other[0] ? " " : "", other, was,
+	    row->unit[0] ? " " : "", row->unit, how);
+	if (design_follow_area(p, area)) {
+		report_format_in(s, p->mass_kg, Q_MASS, mass, sizeof mass);
+		snprintf(what + strlen(what), size - strlen(what), "; its mass "
+		    "follows its area, now %s.", mass);
+	} else {
+		snprintf(what + strlen(what), size - strlen(what), ".");
+	}
+	return true;
+}
+
 enum cmd_status cmd_set(struct session *s, const struct cmd_call *c)
 {
 	const struct design *open = open_or_say(s);
@@ -1163,6 +1220,15 @@ enum cmd_status cmd_set(struct session *s, const struct cmd_call *c)
 	if (!cmd_arg_number(s, value, row->key, row->min, row->max, row->unit,
 	    &v))
 		return CMD_ERROR;
+	if (cmd_given(c, "together")) {
+		if (p0 != 0 || p1 != p->n_panels[SIDE_RIGHT] - 1) {
+			session_errorf(s, "--together goes with --panel all");
+			return CMD_ERROR;
+		}
+		if (!set_together(s, p, row, s0, s1, v, what, sizeof what))
+			return CMD_ERROR;
+		return change(s, &d, what);
+	}
 	report_typed(s, v, row->unit, typed, sizeof typed, other, sizeof other);
 	if (other[0] != '\0')
 		strcat(other, "; ");

@@ -145,6 +145,11 @@ static const struct cmd_option set_options[] = {
 	  "which panel of a wing or tail, from 1 at the root (default all)" },
 	{ "side", "left|right|both", true, 0, 0, "",
 	  "one side only, which makes the surface asymmetric (default both)" },
+	{ "together", NULL, false, 0, 0, "", "with --panel all: move every "
+	  "panel together, keeping their differences: VALUE is the total "
+	  "span (the panels' spans scale), the first panel's root chord (the "
+	  "chords scale) or the first panel's value (the others shift by as "
+	  "much)" },
 	{ NULL, NULL, false, 0, 0, NULL, NULL },
 };
 

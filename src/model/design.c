@@ -380,6 +380,17 @@ double design_param_step(const struct design_param *p, double v)
 	return pow(10.0, floor(log10(size))) / 10.0;
 }
 
+bool design_follow_area(struct design_part *p, double area_before)
+{
+	double area = design_part_planform_area(p);
+
+	if (area_before > 0.0 && area != area_before) {
+		p->mass_kg *= area / area_before;
+		return true;
+	}
+	return false;
+}
+
 bool design_set_panels(struct design_part *p, const struct design_param *row,
     int s0, int s1, int p0, int p1, double v)
 {
@@ -388,11 +399,7 @@ bool design_set_panels(struct design_part *p, const struct design_param *row,
 	for (int side = s0; side <= s1; side++)
 		for (int k = p0; k <= p1; k++)
 			*design_param_ref(row, &p->panels[side][k]) = v;
-	if (area > 0.0 && design_part_planform_area(p) != area) {
-		p->mass_kg *= design_part_planform_area(p) / area;
-		return true;
-	}
-	return false;
+	return design_follow_area(p, area);
 }
 
 bool design_mass_follows_area(const struct design_part *was,

@@ -353,6 +353,9 @@ bool design_mass_follows_area(const struct design_part *was,
  * free); whether the mass followed. */
 bool design_set_panels(struct design_part *p, const struct design_param *row,
     int s0, int s1, int p0, int p1, double v);
+/* The same scaling alone, for a change of p's panels that left its area
+ * other than area_before; whether the mass followed. */
+bool design_follow_area(struct design_part *p, double area_before);
 
 /* The maximum takeoff mass d states, kg; 0 when it states none. */
 double design_max_takeoff_mass(const struct design *d);

@@ -44,6 +44,7 @@ struct row {
 	const struct design_param *param;
 	const char *word;
 	double step;    /* of its slider, set when the designer opens: even */
+	double step_all;   /* the same with all panels (of the spans' total) */
 };
 
 struct designer {
@@ -109,9 +110,16 @@ static double size_of(const struct design_param *q,
 static void add_row(struct designer *g, const struct design_part *p,
     const struct design_param *q, const char *word)
 {
-	if (g->n_rows < ROWS_MAX)
-		g->rows[g->n_rows++] = (struct row){ q, word,
-			q != NULL ? design_param_step(q, size_of(q, p)) : 0.0 };
+	double total = 0.0, step;
+
+	if (g->n_rows >= ROWS_MAX)
+		return;
+	step = q != NULL ? design_param_step(q, size_of(q, p)) : 0.0;
+	if (q != NULL && strcmp(q->key, "span_m") == 0)
+		for (int k = 0; k < p->n_panels[SIDE_RIGHT]; k++)
+			total += p->panels[SIDE_RIGHT][k].span_m;
+	g->rows[g->n_rows++] = (struct row){ q, word, step, total > 0.0 ?
+		design_param_step(q, total) : step };
 }
 
 /* The part's rows: its own numbers, its panels' numbers, then its words. */
@@ -151,6 +159,29 @@ static const struct design_panel *panel_of(const struct designer *g,
 	return &p->panels[SIDE_RIGHT][k];
 }
 
+/* Whether row r is the span of all the panels together: their total. */
+static bool total_span(const struct designer *g, const struct row *r)
+{
+	return r->param != NULL && g->panel == g->n_panels && g->n_panels > 1 &&
+	    strcmp(r->param->key, "span_m") == 0;
+}
+
+/* A number row's value: the part's, the selected panel's, or with all
+ * panels the first's (the spans' total). */
+static double row_number(const struct designer *g, const struct row *r,
+    const struct design_part *p)
+{
+	double v = 0.0;
+
+	if (r->param->scope != PARAM_PANEL)
+		return design_param_get(r->param, p);
+	if (!total_span(g, r))
+		return design_param_get(r->param, panel_of(g, p));
+	for (int k = 0; k < p->n_panels[SIDE_RIGHT]; k++)
+		v += design_param_get(r->param, &p->panels[SIDE_RIGHT][k]);
+	return v;
+}
+
 /* A row's value as words: "5.20 m", "NACA 2412", "slotted", "yes". */
 static void row_value(const struct designer *g, const struct row *r,
     char *buf, size_t size)
@@ -164,10 +195,9 @@ static void row_value(const struct designer *g, const struct row *r,
 	}
 	pn = panel_of(g, p);
 	if (r->param != NULL) {
-		double v = design_param_get(r->param, r->param->scope == PARAM_PANEL ?
-		    (const void *)pn : (const void *)p);
-		snprintf(buf, size, "%.4g%s%s", v, r->param->unit[0] ? " " : "",
-		    r->param->unit);
+		double v = row_number(g, r, p);
+		snprintf(buf, size, "%.4g%s%s%s", v, r->param->unit[0] ? " " : "",
+		    r->param->unit, total_span(g, r) ? " in all" : "");
 	} else if (strcmp(r->word, "naca") == 0) {
 		snprintf(buf, size, "NACA %s", pn->naca);
 	} else if (strcmp(r->word, "flap") == 0) {
@@ -226,7 +256,13 @@ static void command_for(const struct designer *g, const struct row *r,
 		snprintf(panel, sizeof panel, "%d", g->panel + 1);
 	else
 		snprintf(panel, sizeof panel, "all");
-	if (panelled) {
+	if (panelled && r->param != NULL && g->panel == g->n_panels &&
+	    g->n_panels > 1) {
+		/* All panels: moved as one, their differences kept. */
+		snprintf(line, size, "set %s %s %s --panel all --together", g->id, k,
+		    value);
+		snprintf(key, key_size, "%s@%s", k, panel);
+	} else if (panelled) {
 		snprintf(line, size, "set %s %s %s --panel %s", g->id, k, value,
 		    panel);
 		snprintf(key, key_size, "%s@%s", k, panel);
@@ -237,12 +273,9 @@ static void command_for(const struct designer *g, const struct row *r,
 }
 
 /* Runs line on the copy; kept for Enter when it worked. */
-static void run_on_copy(struct designer *g, const char *line, const char *key)
+/* Keeps line as the change of key for Enter's replay. */
+static void keep_change(struct designer *g, const char *line, const char *key)
 {
-	g->said[0] = '\0';
-	g->said_error = false;
-	if (cmd_run_line(g->copy, line) != CMD_OK)
-		return;
 	/* A parameter changed again moves to the end: the replay must follow
 	 * the order of the last changes ("all panels" then "panel 1" is not
 	 * "panel 1" then "all panels"). */
@@ -258,6 +291,43 @@ static void run_on_copy(struct designer *g, const char *line, const char *key)
 		snprintf(g->done[g->n_done++].line, sizeof g->done[0].line, "%s",
 		    line);
 	}
+}
+
+static void run_on_copy(struct designer *g, const char *line, const char *key)
+{
+	const struct design_part *p;
+	const struct design_param *q;
+	char k[64], *at;
+
+	g->said[0] = '\0';
+	g->said_error = false;
+	if (cmd_run_line(g->copy, line) != CMD_OK)
+		return;
+	if (strstr(line, "--together") == NULL || (p = part_of(g)) == NULL) {
+		keep_change(g, line, key);
+		return;
+	}
+	/* All panels moved as one depends on where each panel was: kept as
+	 * each panel's value it came to, so the replay ends where the copy
+	 * is, whatever came before. */
+	snprintf(k, sizeof k, "%s", key);
+	if ((at = strchr(k, '@')) != NULL)
+		*at = '\0';
+	q = design_param_find(k, PARAM_PANEL, p->type, p->engine_kind);
+	for (int i = 0; q != NULL && i < p->n_panels[SIDE_RIGHT]; i++) {
+		char one[TUI_PROMPT_MAX], one_key[80];
+		snprintf(one, sizeof one, "set %s %s %.17g --panel %d", g->id, k,
+		    design_param_get(q, &p->panels[SIDE_RIGHT][i]), i + 1);
+		snprintf(one_key, sizeof one_key, "%s@%d", k, i + 1);
+		keep_change(g, one, one_key);
+	}
+	for (int i = 0; i < g->n_done; i++)
+		if (strcmp(g->done[i].key, key) == 0) {
+			memmove(&g->done[i], &g->done[i + 1], (size_t)(g->n_done - i -
+			    1) * sizeof g->done[0]);
+			g->n_done--;
+			break;
+		}
 }
 
 /* Forgets the kept changes of parameters that no longer apply to p. */
@@ -347,10 +417,8 @@ static void nudge(struct designer *g, int steps)
 		return;
 	}
 	{
-		const void *where = r->param->scope == PARAM_PANEL ?
-		    (const void *)panel_of(g, p) : (const void *)p;
-		double v = design_param_get(r->param, where);
-		double step = r->step;
+		double v = row_number(g, r, p);
+		double step = total_span(g, r) ? r->step_all : r->step;
 		double next = v + steps * step;
 		/* Round to the step, so steps land on tidy values. */
 		next = round(next / step) * step;

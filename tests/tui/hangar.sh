@@ -161,13 +161,19 @@ wait_for "the designer for the order of changes" "Wing designer: wing"
 keys_times 6 Down
 keys Right PgDn PgDn
 wait_for "all panels" "all 2 panels"
-keys Right PgUp PgUp
+wait_for "with all panels, the span is the total" "> span .*5.6 m in all"
+keys Right
+wait_for "a step moves the total one step, the panels scaled together" \
+    "> span .*5.7 m in all"
+wait_for "...and says so" "all 2 panels together, to a total of 5.7 m"
+keys PgUp PgUp
 wait_for "panel 1 again" "panel 1 of 2 (changed)"
 keys Right Enter
 wait_for "the changes kept" "The designer's 2 changes kept"
 keys ':' 'show wing span_m' Enter
-wait_for "panel 1 ends at its last value" "panel 1 span (span_m)  2.8 m"
-wait_for "panel 2 at the all-panels value" "panel 2 span (span_m)  2.7 m"
+wait_for "panel 1 ends at its last value" "panel 1 span (span_m)  2.7 m"
+wait_for "panel 2 where all panels together put it" \
+    "panel 2 span (span_m)  3.054 m"
 keys Escape u
 wait_for "one undo takes the designer's two changes back" "static margin 23.5 % MAC"
 keys ':' 'show wing span_m' Enter
