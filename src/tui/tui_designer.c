@@ -273,19 +273,25 @@ static void command_for(const struct designer *g, const struct row *r,
 }
 
 /* Runs line on the copy; kept for Enter when it worked. */
+/* Forgets the change kept for key, if any. */
+static void forget_change(struct designer *g, const char *key)
+{
+	for (int i = 0; i < g->n_done; i++)
+		if (strcmp(g->done[i].key, key) == 0) {
+			memmove(&g->done[i], &g->done[i + 1], (size_t)(g->n_done - i -
+			    1) * sizeof g->done[0]);
+			g->n_done--;
+			return;
+		}
+}
+
 /* Keeps line as the change of key for Enter's replay. */
 static void keep_change(struct designer *g, const char *line, const char *key)
 {
 	/* A parameter changed again moves to the end: the replay must follow
 	 * the order of the last changes ("all panels" then "panel 1" is not
 	 * "panel 1" then "all panels"). */
-	for (int i = 0; i < g->n_done; i++)
-		if (strcmp(g->done[i].key, key) == 0) {
-			memmove(&g->done[i], &g->done[i + 1], (size_t)(g->n_done - i -
-			    1) * sizeof g->done[0]);
-			g->n_done--;
-			break;
-		}
+	forget_change(g, key);
 	if (g->n_done < DONE_MAX) {
 		snprintf(g->done[g->n_done].key, sizeof g->done[0].key, "%s", key);
 		snprintf(g->done[g->n_done++].line, sizeof g->done[0].line, "%s",
@@ -321,13 +327,7 @@ static void run_on_copy(struct designer *g, const char *line, const char *key)
 		snprintf(one_key, sizeof one_key, "%s@%d", k, i + 1);
 		keep_change(g, one, one_key);
 	}
-	for (int i = 0; i < g->n_done; i++)
-		if (strcmp(g->done[i].key, key) == 0) {
-			memmove(&g->done[i], &g->done[i + 1], (size_t)(g->n_done - i -
-			    1) * sizeof g->done[0]);
-			g->n_done--;
-			break;
-		}
+	forget_change(g, key);
 }
 
 /* Forgets the kept changes of parameters that no longer apply to p. */
