@@ -303,7 +303,7 @@ static void run_on_copy(struct designer *g, const char *line, const char *key)
 {
 	const struct design_part *p;
 	const struct design_param *q;
-	char k[64], *at;
+	char k[48], *at;
 
 	g->said[0] = '\0';
 	g->said_error = false;
@@ -321,7 +321,7 @@ static void run_on_copy(struct designer *g, const char *line, const char *key)
 		*at = '\0';
 	q = design_param_find(k, PARAM_PANEL, p->type, p->engine_kind);
 	for (int i = 0; q != NULL && i < p->n_panels[SIDE_RIGHT]; i++) {
-		char one[TUI_PROMPT_MAX], one_key[80];
+		char one[TUI_PROMPT_MAX], one_key[64];
 		snprintf(one, sizeof one, "set %s %s %.17g --panel %d", g->id, k,
 		    design_param_get(q, &p->panels[SIDE_RIGHT][i]), i + 1);
 		snprintf(one_key, sizeof one_key, "%s@%d", k, i + 1);
