@@ -316,7 +316,7 @@ static void run_on_copy(struct designer *g, const char *line, const char *key)
 	/* All panels moved as one depends on where each panel was: kept as
 	 * each panel's value it came to, so the replay ends where the copy
 	 * is, whatever came before. */
-	snprintf(k, sizeof k, "%s", key);
+	snprintf(k, sizeof k, "%.47s", key);
 	if ((at = strchr(k, '@')) != NULL)
 		*at = '\0';
 	q = design_param_find(k, PARAM_PANEL, p->type, p->engine_kind);
