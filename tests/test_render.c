@@ -221,6 +221,41 @@ static void test_zoom_about_the_centre_of_mass(void **state)
 /* Zoomed in, the airplane reaches the bottom row; the scale bar there
  * stays whole: its bar, its ends and its length, and nothing of the
  * airplane through them. */
+/* The axes' numbers stay in their columns, however small or large, and
+ * the x axis's name is left out rather than drawn over them: a flight's
+ * path at 4.9e-5 m and 10,590 m once read "4.883e-05***" and
+ * "1.059e+distance (m).423e+04". */
+static void test_axis_numbers_fit(void **state)
+{
+	static struct plot p;
+	struct grid *g = grid_create(30, 10);
+	char row[64];
+
+	(void)state;
+	memset(&p, 0, sizeof p);
+	p.x_mark = NAN;
+	p.x_label = "distance (m)";
+	p.y_label = "height (m)";
+	p.n_series = 1;
+	p.series[0].name = "path";
+	p.series[0].mark = '*';
+	p.series[0].n = 2;
+	p.series[0].x[0] = 10590.0;
+	p.series[0].x[1] = 14230.0;
+	p.series[0].y[0] = 4.883e-05;
+	p.series[0].y[1] = 1.2345e-04;
+	render_plot(g, &p);
+	grid_row(g, 0, row);
+	/* The y axis's column is left alone: column 9 is its line. */
+	assert_true(row[9] == '|' || row[9] == '*' || row[9] == '+');
+	assert_non_null(strstr(row, "0.0001"));
+	grid_row(g, g->h - 2, row);
+	assert_non_null(strstr(row, "10590"));
+	assert_non_null(strstr(row, "14230"));
+	assert_null(strstr(row, "distance"));
+	grid_free(g);
+}
+
 static void test_the_scale_bar_stays_whole(void **state)
 {
 	struct grid *g = grid_create(60, 16);
@@ -315,6 +350,7 @@ int main(void)
 		cmocka_unit_test(test_trainer_views),
 		cmocka_unit_test(test_c_and_n_in_one_cell),
 		cmocka_unit_test(test_the_scale_bar_stays_whole),
+		cmocka_unit_test(test_axis_numbers_fit),
 		cmocka_unit_test(test_zoom_about_the_centre_of_mass),
 		cmocka_unit_test(test_section),
 		cmocka_unit_test(test_plot_and_bars),

@@ -22,6 +22,20 @@ static const char *n4(double v)
 	return b;
 }
 
+/* v for an axis, in at most width characters: plain digits to four
+ * figures, fewer when they do not fit, else in the exponent's form. */
+static void axis_number(double v, int width, char *buf, size_t size)
+{
+	for (int figures = 4; figures >= 2; figures--) {
+		numbers_plain(v, figures, buf, size);
+		if ((int)strlen(buf) <= width)
+			return;
+	}
+	snprintf(buf, size, "%.3g", v);
+	if ((int)strlen(buf) > width)
+		snprintf(buf, size, "%.1g", v);
+}
+
 static void add(char *buf, size_t size, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
@@ -78,16 +92,23 @@ void render_plot(struct grid *g, const struct plot *p)
 	grid_line(g, LEFT, 0, LEFT, h, '|');
 	grid_line(g, LEFT, h, LEFT + w, h, '-');
 	grid_put(g, LEFT, h, '+');
-	snprintf(num, sizeof num, "%8s", n4(y1));
-	grid_text(g, 0, 0, num);
-	snprintf(num, sizeof num, "%8s", n4(y0));
-	grid_text(g, 0, h, num);
-	snprintf(num, sizeof num, "%s", n4(x0));
-	grid_text(g, LEFT, h + 1, num);
-	snprintf(num, sizeof num, "%s", n4(x1));
-	grid_text(g, LEFT + w - (int)strlen(num) + 1, h + 1, num);
-	grid_text(g, LEFT + w / 2 - (int)strlen(p->x_label) / 2, h + 1,
-	    p->x_label);
+	axis_number(y1, LEFT - 1, num, sizeof num);
+	grid_text(g, LEFT - 1 - (int)strlen(num), 0, num);
+	axis_number(y0, LEFT - 1, num, sizeof num);
+	grid_text(g, LEFT - 1 - (int)strlen(num), h, num);
+	{
+		/* The x axis: its ends' numbers, and its name between them only
+		 * where it fits clear of both. */
+		char hi[32];
+		int label = (int)strlen(p->x_label), at = LEFT + w / 2 - label / 2;
+		axis_number(x0, w / 3, num, sizeof num);
+		axis_number(x1, w / 3, hi, sizeof hi);
+		grid_text(g, LEFT, h + 1, num);
+		grid_text(g, LEFT + w - (int)strlen(hi) + 1, h + 1, hi);
+		if (at > LEFT + (int)strlen(num) && at + label < LEFT + w -
+		    (int)strlen(hi) + 1)
+			grid_text(g, at, h + 1, p->x_label);
+	}
 	grid_text(g, 0, h + 2, p->y_label);
 	if (isfinite(p->x_mark) && p->x_mark >= x0 && p->x_mark <= x1) {
 		int x = LEFT + (int)lround((p->x_mark - x0) / (x1 - x0) * w);

@@ -33,7 +33,8 @@
 #define ROWS_MAX 48
 #define DONE_MAX 64
 #define LEFT_W 47
-#define SLIDER_W 10
+#define ABOUT_ROWS 2      /* the selected row's limits and meaning */
+#define SLIDER_W 9
 #define LABEL_W 17
 /* Where a row's value starts: "> ", the label, the slider. */
 #define VALUE_X (1 + 2 + LABEL_W + 1 + SLIDER_W + 2 + 1)
@@ -215,6 +216,19 @@ static void row_value(const struct designer *g, const struct row *r,
 
 static const char *row_label(const struct row *r)
 {
+	/* The parameters whose words are longer than the label's column. */
+	static const char *const shorter[][2] = {
+		{ "propeller diameter", "prop diameter" },
+		{ "propeller efficiency", "prop efficiency" },
+		{ "propeller design speed", "prop design speed" },
+		{ "static figure of merit", "figure of merit" },
+		{ "power lapse exponent", "lapse exponent" },
+	};
+
+	for (size_t i = 0; r->param != NULL &&
+	    i < sizeof shorter / sizeof shorter[0]; i++)
+		if (strcmp(r->param->label, shorter[i][0]) == 0)
+			return shorter[i][1];
 	if (r->param != NULL)
 		return r->param->label;
 	if (strcmp(r->word, "naca") == 0)
@@ -438,7 +452,7 @@ static void draw_rows(struct designer *g, int top, int height)
 	for (int i = first; i < g->n_rows && i - first < height; i++) {
 		const struct row *r = &g->rows[i];
 		bool sel = i == g->sel;
-		char value[80], bar[SLIDER_W + 3];
+		char value[80], bar[SLIDER_W + 8];
 		int y = top + i - first;
 
 		row_value(g, r, value, sizeof value);
@@ -456,15 +470,16 @@ static void draw_rows(struct designer *g, int top, int height)
 		} else {
 			snprintf(bar, sizeof bar, "%-*s", SLIDER_W + 2,
 			    r->word != NULL && strcmp(r->word, "naca") == 0 ?
-			    "(type it)" : "(Left/Right)");
+			    "(type it)" : "(choose)");
 		}
 		if (sel && g->typing)
 			snprintf(value, sizeof value, "%s_", g->typed);
 		if (sel)
 			wattron(g->win, A_REVERSE);
-		mvwprintw(g->win, y, 1, "%c %-*.*s %s %-*.*s", sel ? '>' : ' ',
-		    LABEL_W, LABEL_W, row_label(r), bar, LEFT_W - VALUE_X,
-		    LEFT_W - VALUE_X, value);
+		mvwprintw(g->win, y, 1, "%c %-*s %s %-*s", sel ? '>' : ' ', LABEL_W,
+		    "", bar, LEFT_W - VALUE_X, "");
+		tui_cell(g->t, g->win, y, 3, LABEL_W, row_label(r));
+		tui_cell(g->t, g->win, y, VALUE_X, LEFT_W - VALUE_X, value);
 		if (sel)
 			wattroff(g->win, A_REVERSE);
 	}
@@ -495,21 +510,34 @@ static void draw_about(struct designer *g, int y)
 		}
 	}
 	if (r->param != NULL)
-		snprintf(text, sizeof text, " %s%g to %g%s%s: %s ", leeway,
+		snprintf(text, sizeof text, "%s%g to %g%s%s: %s", leeway,
 		    r->param->min, r->param->max, r->param->unit[0] ? " " : "",
 		    r->param->unit, r->param->help);
 	else
-		snprintf(text, sizeof text, " %s ", r->word[0] == 'n' &&
+		snprintf(text, sizeof text, "%s", r->word[0] == 'n' &&
 		    r->word[1] == 'a' ? "a NACA 4- or 5-digit code: type it" :
 		    "Left and Right choose");
 	mvwhline(g->win, y, 1, '-', LEFT_W - 1);
-	/* Cut at a word, and said to be cut: 'show PART' has it whole. */
-	if (tui_fit(text, LEFT_W - 2) < (int)strlen(text)) {
-		int cut = tui_wrap(text, LEFT_W - 5);
-		mvwaddnstr(g->win, y, 1, text, cut);
-		waddstr(g->win, "...");
-	} else
-		mvwaddnstr(g->win, y, 1, text, LEFT_W - 2);
+	/* Wrapped over the rows under the line; what does not fit ends at a
+	 * word with where the whole of it is said. */
+	{
+		const char *p = text;
+		for (int row = 1; row <= ABOUT_ROWS && *p != '\0'; row++) {
+			int cut = tui_wrap(p, LEFT_W - 2);
+			if (row == ABOUT_ROWS && p[cut] != '\0') {
+				char more[64];
+				snprintf(more, sizeof more, "... ('show %.20s %.24s')",
+				    g->id, r->param != NULL ? r->param->key : r->word);
+				cut = tui_wrap(p, LEFT_W - 2 - tui_width(more));
+				mvwaddnstr(g->win, y + row, 1, p, cut);
+				waddstr(g->win, more);
+				break;
+			}
+			mvwaddnstr(g->win, y + row, 1, p, cut);
+			for (p += cut; *p == ' '; p++)
+				;
+		}
+	}
 }
 
 /* The part alone in grid g, as view v. */
@@ -565,13 +593,58 @@ static void draw_section(struct designer *g, WINDOW *w, int y0, int x0,
 }
 
 /* A figure's label in the 12 columns a designer's half-row gives it. */
-static const char *label_in_12(const char *label)
+#define FIG_CELL_W 22     /* a figure's cell, two to a row, a column apart */
+#define FIG_LABEL_W 11
+
+/* A figure's label in room columns: itself, or its shorter form where
+ * it has one (a cue takes the value's place and more). */
+static const char *label_in(const char *label, int room)
 {
-	if (strcmp(label, "static margin") == 0)
-		return "stat. margin";
-	if (strcmp(label, "thrust/weight") == 0)
-		return "thrust/wt";
+	static const char *const shorter[][3] = {
+		{ "static margin", "stat. margin", "margin" },
+		{ "thrust/weight", "thrust/wt", "T/W" },
+		{ "power/weight", "power/wt", "P/W" },
+		{ "stall starts", "stall at", "onset" },
+		{ "takeoff roll", "takeoff", "takeoff" },
+		{ "best climb", "climb", "climb" },
+		{ "cruise Mach", "Mach", "Mach" },
+		{ "aspect ratio", "aspect", "AR" },
+		{ "wing loading", "wing load", "W/S" },
+		{ "stall speed", "stall", "stall" },
+	};
+
+	for (size_t i = 0; i < sizeof shorter / sizeof shorter[0]; i++)
+		if (strcmp(label, shorter[i][0]) == 0)
+			for (int k = 0; k < 3; k++)
+				if (tui_width(shorter[i][k]) <= room)
+					return shorter[i][k];
 	return label;
+}
+
+/* One figure in its cell at (y, x): its label and value, or, in trouble,
+ * "!", its label and the trouble in words. */
+static void figure_cell(struct designer *g, int y, int x,
+    const struct summary_row *r)
+{
+	if (r->cue != NULL) {
+		attr_t a = A_BOLD | (g->t->colour ? COLOR_PAIR(COL_TROUBLE) : 0);
+		int room = FIG_CELL_W - 2 - tui_width(r->cue);
+		wattron(g->win, a);
+		mvwaddch(g->win, y, x, '!');
+		tui_cell(g->t, g->win, y, x + 1, room, label_in(r->label, room));
+		tui_cell(g->t, g->win, y, x + 2 + room, FIG_CELL_W - 2 - room,
+		    r->cue);
+		wattroff(g->win, a);
+		return;
+	}
+	{
+		/* A long value takes room from the label. */
+		int value_w = tui_width(r->value) > FIG_CELL_W - 1 - FIG_LABEL_W ?
+		    tui_width(r->value) : FIG_CELL_W - 1 - FIG_LABEL_W;
+		int label_w = FIG_CELL_W - 1 - value_w;
+		tui_cell(g->t, g->win, y, x, label_w, label_in(r->label, label_w));
+		tui_cell(g->t, g->win, y, x + label_w + 1, value_w, r->value);
+	}
 }
 
 static void draw_figures(struct designer *g, int top, int bottom)
@@ -589,20 +662,10 @@ static void draw_figures(struct designer *g, int top, int bottom)
 	}
 	/* Two columns of figures, each with its cue in words. */
 	for (int i = 0; i < n; i++) {
-		int y = top + i / 2, x = 1 + (i % 2) * 23;
+		int y = top + i / 2, x = 1 + (i % 2) * (FIG_CELL_W + 1);
 		if (y > bottom)
 			break;
-		if (rows[i].cue != NULL) {
-			attr_t a = A_BOLD | (g->t->colour ?
-			    COLOR_PAIR(COL_TROUBLE) : 0);
-			wattron(g->win, a);
-			mvwprintw(g->win, y, x, "!%-11.11s %.10s",
-			    label_in_12(rows[i].label), rows[i].cue);
-			wattroff(g->win, a);
-		} else {
-			mvwprintw(g->win, y, x, "%-12.12s %.10s",
-			    label_in_12(rows[i].label), rows[i].value);
-		}
+		figure_cell(g, y, x, &rows[i]);
 	}
 }
 
@@ -610,7 +673,8 @@ static void draw(struct designer *g)
 {
 	struct tui *t = g->t;
 	const struct design_part *p = part_of(g);
-	int h = t->h, w = t->w, right = w - LEFT_W - 1, list_h = h - 10;
+	int h = t->h, w = t->w, right = w - LEFT_W - 1;
+	int list_h = h - 10 - ABOUT_ROWS;
 	char title[160], panel[40] = "";
 
 	if (t->too_small) {
@@ -635,7 +699,7 @@ static void draw(struct designer *g)
 		mvwvline_set(g->win, 1, LEFT_W, WACS_VLINE, h - 4);
 	draw_rows(g, 1, list_h);
 	draw_about(g, list_h + 1);
-	draw_figures(g, list_h + 2, h - 4);
+	draw_figures(g, list_h + 2 + ABOUT_ROWS, h - 4);
 	if (g->surface) {
 		int top_rows = (h - 4) / 2 - 1, front_rows = (h - 4) / 4;
 		draw_part_view(g, g->win, 1, LEFT_W + 2, top_rows - 1, right - 2,
@@ -648,11 +712,21 @@ static void draw(struct designer *g)
 		draw_part_view(g, g->win, 1, LEFT_W + 2, h - 7, right - 2,
 		    VIEW_SIDE, "from the side");
 	}
-	/* What the last step did, and the keys. */
+	/* What the last step did, over two rows, and the keys on the frame. */
 	if (g->said_error && t->colour)
 		wattron(g->win, COLOR_PAIR(COL_TROUBLE));
-	mvwprintw(g->win, h - 3, 1, "%s%.*s", g->said_error ? "! " : " ",
-	    tui_fit(g->said, w - 4), g->said);
+	{
+		char said[sizeof g->said + 4];
+		const char *rest = said;
+		int cut;
+		snprintf(said, sizeof said, "%s%s", g->said_error ? "! " : "",
+		    g->said);
+		cut = tui_wrap(rest, w - 3);
+		mvwaddnstr(g->win, h - 3, 2, rest, cut);
+		for (rest += cut; *rest == ' '; rest++)
+			;
+		tui_cell(t, g->win, h - 2, 2, w - 3, rest);
+	}
 	if (g->said_error && t->colour)
 		wattroff(g->win, COLOR_PAIR(COL_TROUBLE));
 	{
@@ -660,10 +734,12 @@ static void draw(struct designer *g)
 		const struct key_binding *k = key_bindings(&n);
 		char bar[512] = "";
 		for (size_t i = 0; i < n; i++)
-			if (k[i].area == AREA_DESIGNER && k[i].bar != NULL)
+			if (k[i].area == AREA_DESIGNER && k[i].bar != NULL &&
+			    (g->surface || (k[i].action != ACT_PREV_PANEL &&
+			    k[i].action != ACT_NEXT_PANEL)))
 				snprintf(bar + strlen(bar), sizeof bar - strlen(bar),
 				    "%s%s %s", bar[0] ? "  " : " ", k[i].key, k[i].bar);
-		mvwprintw(g->win, h - 2, 1, "%.*s", w - 2, bar);
+		tui_cell(t, g->win, h - 1, 2, w - 4, bar);
 	}
 	/* The cursor on the selected row's value: where it is being typed. */
 	{

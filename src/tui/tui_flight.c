@@ -273,14 +273,22 @@ static void ball(char *buf, double slip_ball)
 	buf[at] = 'o';
 }
 
+/* A row of the gauges: its label, then text in the columns left. */
+static void gauge_row(struct flight_ui *f, int y, const char *label,
+    const char *text)
+{
+	mvwprintw(f->win, y, 2, "%-9s ", label);
+	tui_cell(f->t, f->win, y, 12, GAUGES_W - 13, text);
+}
+
 static void gauge(struct flight_ui *f, int y, const char *label,
     double si, enum qty q, const char *more)
 {
-	char v[48];
+	char v[48], text[128];
 
 	report_format_in(f->t->s, si, q, v, sizeof v);
-	mvwprintw(f->win, y, 2, "%-9s %-11s %.*s", label, v, GAUGES_W - 25,
-	    more);
+	snprintf(text, sizeof text, "%-11s %s", v, more);
+	gauge_row(f, y, label, text);
 }
 
 static void draw_gauges(struct flight_ui *f, const struct flight_run *r)
@@ -312,7 +320,7 @@ static void draw_gauges(struct flight_ui *f, const struct flight_run *r)
 		    "R down" : s->phi_rad < -0.02 ? "L down" : "");
 	gauge(f, y++, "bank", s->phi_rad, Q_ANGLE, more);
 	/* The angle of attack against the stall, in words as well. */
-	bar(b, 6, s->alpha_rad / alpha_stall);
+	bar(b, 5, s->alpha_rad / alpha_stall);
 	snprintf(more, sizeof more, "[%s]%s", b, s->stalled ? " STALLED" :
 	    s->stall_warning ? " STALL!" : "");
 	if ((s->stalled || s->stall_warning) && f->t->colour)
@@ -324,14 +332,14 @@ static void draw_gauges(struct flight_ui *f, const struct flight_run *r)
 	/* Whose feet, and the rudder rounded, plus zero: a rudder a hair
 	 * left of centre reads 0, not -0. */
 	if (!c->rudder_helper)
-		mvwprintw(f->win, y++, 2, "%-9s %s feet off", "slip", b);
+		snprintf(more, sizeof more, "%s feet off", b);
 	else
-		mvwprintw(f->win, y++, 2, "%-9s %s %s %.0f %%", "slip", b,
-		    c->rudder == 0.0 ? "helper" : "rudder",
-		    round(100.0 * s->rudder) + 0.0);
+		snprintf(more, sizeof more, "%s %s %.0f %%", b, c->rudder == 0.0 ?
+		    "helper" : "rudder", round(100.0 * s->rudder) + 0.0);
+	gauge_row(f, y++, "slip", more);
 	bar(b, 10, c->throttle);
-	mvwprintw(f->win, y++, 2, "%-9s %3.0f %%       [%s]", "throttle",
-	    100.0 * c->throttle, b);
+	snprintf(more, sizeof more, "%3.0f %%       [%s]", 100.0 * c->throttle, b);
+	gauge_row(f, y++, "throttle", more);
 	/* The lever, and the flaps as they stand while they run to it. */
 	if (c->flap_setting != s->flap_setting)
 		snprintf(more, sizeof more, "%.0f->%.0f",
@@ -340,20 +348,23 @@ static void draw_gauges(struct flight_ui *f, const struct flight_run *r)
 	else
 		snprintf(more, sizeof more, "%.0f",
 		    lift_flap_deflection_rad(kind, s->flap_setting) * 180.0 / M_PI);
-	mvwprintw(f->win, y++, 2, "%-9s %3.0f %% (%s deg), gear %s", "flaps",
-	    100.0 * c->flap_setting, more, c->gear_down ? "down" : "up");
+	{
+		char flaps[96];
+		snprintf(flaps, sizeof flaps, "%3.0f %% %s deg, gear %s",
+		    100.0 * c->flap_setting, more, c->gear_down ? "down" : "up");
+		gauge_row(f, y++, "flaps", flaps);
+	}
 	gauge(f, y++, "fuel", s->fuel_kg, Q_MASS, "");
 	snprintf(more, sizeof more, "%.2f g", s->load_factor);
-	mvwprintw(f->win, y++, 2, "%-9s %s", "load", more);
+	gauge_row(f, y++, "load", more);
 	/* From the runway's heading, signed, as `instruments` says it: one
 	 * number in both faces, never 0 here and 360 there. */
 	gauge(f, y++, "heading", s->psi_rad, Q_ANGLE, "off the runway");
 	gauge(f, y++, "distance", s->x_m, Q_DISTANCE, "");
-	mvwprintw(f->win, y++, 2, "%-9s %s", "helper", r->helper ?
-	    "flying: climb or level" : !c->pitch_autopilot &&
-	    !c->bank_autopilot ? "off: hands off" : !c->pitch_autopilot ?
-	    "off: bank held" : !c->bank_autopilot ? "off: pitch held" :
-	    "off: pitch, bank held");
+	gauge_row(f, y++, "helper", r->helper ? "flying: climb or level" :
+	    !c->pitch_autopilot && !c->bank_autopilot ? "off: hands off" :
+	    !c->pitch_autopilot ? "off: bank held" : !c->bank_autopilot ?
+	    "off: pitch held" : "off: pitch, bank held");
 }
 
 /* The attitude: the horizon across a box, a row for every 5 degrees of
@@ -407,8 +418,12 @@ static void draw_checklist(struct flight_ui *f, const struct flight_run *r,
 			snprintf(line + strlen(line), sizeof line - strlen(line),
 			    " (flown %.0f m)", r->liftoff_x_m);
 	}
-	mvwprintw(f->win, y, 2, "Mission %d of %d: ", met, m->n_requirements);
-	waddnstr(f->win, line, tui_fit(line, width - 18));
+	{
+		char all[sizeof line + 32];
+		snprintf(all, sizeof all, "Mission %d of %d: %s", met,
+		    m->n_requirements, line);
+		tui_cell(f->t, f->win, y, 2, width, all);
+	}
 }
 
 /* The path seen from the side, scrolling with the flight. */
@@ -521,8 +536,12 @@ static void draw_flight(struct flight_ui *f, const struct flight_run *r)
 		flightrun_ending(r, reason, sizeof reason);
 		if (t->colour)
 			wattron(f->win, A_BOLD);
-		mvwprintw(f->win, log_top - 1, 2, "Ended: %.*s (Esc: the debrief)",
-		    t->w - 30, reason);
+		{
+			char ended[sizeof reason + 48];
+			snprintf(ended, sizeof ended, "Ended: %s (Esc: the debrief)",
+			    reason);
+			tui_cell(t, f->win, log_top - 1, 2, t->w - 4, ended);
+		}
 		if (t->colour)
 			wattroff(f->win, A_BOLD);
 	}

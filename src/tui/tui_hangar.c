@@ -24,6 +24,7 @@
 #define FIGURES_W 30
 #define BOTTOM_ROWS 4      /* status (2), line, bar */
 #define MISSING_W (FIGURES_W - 5)   /* why a figure is missing, under it */
+#define FIGURE_LABEL_W 13           /* a figure's label column */
 
 void hangar_free(struct tui *t)
 {
@@ -173,12 +174,11 @@ static void draw_parts(struct tui *t)
 	top = parts_top(t, rows);
 	for (int i = top; i < d->n_parts && i - top < rows; i++) {
 		bool sel = i == t->part_sel;
-		char line[64];
-		snprintf(line, sizeof line, "%c %-*.*s", sel ? '>' : ' ',
-		    PARTS_W - 5, PARTS_W - 5, d->parts[i].id);
 		if (sel)
 			wattron(t->parts, A_REVERSE);
-		mvwaddnstr(t->parts, 1 + i - top, 1, line, PARTS_W - 2);
+		mvwprintw(t->parts, 1 + i - top, 1, "%c %-*s", sel ? '>' : ' ',
+		    PARTS_W - 5, "");
+		tui_cell(t, t->parts, 1 + i - top, 3, PARTS_W - 5, d->parts[i].id);
 		if (sel)
 			wattroff(t->parts, A_REVERSE);
 	}
@@ -238,8 +238,7 @@ static void draw_drawing(struct tui *t)
 	}
 	free(row);
 	grid_free(g);
-	mvwaddnstr(t->drawing, h + 1, 2, " C mass N neutral T thrust ",
-	    w - 2);
+	tui_cell(t, t->drawing, h + 1, 2, w - 1, " C mass N neutral T thrust ");
 	wnoutrefresh(t->drawing);
 }
 
@@ -307,6 +306,8 @@ static void compare_figures(struct tui *t)
 	int n;
 
 	t->compare_what = what;
+	for (int i = 0; i < t->n_figs; i++)
+		t->figs[i].was[0] = '\0';
 	if (!t->compare || base == NULL)
 		return;
 	n = summary_rows(t->s, base, was, why, sizeof why);
@@ -373,11 +374,13 @@ static int draw_big(struct tui *t, int y)
 
 	while (*unit != '\0' && strchr("0123456789.-", *unit) != NULL)
 		unit++;
-	if (*unit == ' ')
-		mvwprintw(t->figures, y, 2, "%s (%.*s)", r->label, FIGURES_W - 8 -
-		    (int)strlen(r->label), unit + 1);
-	else
-		mvwprintw(t->figures, y, 2, "%.*s", FIGURES_W - 4, r->label);
+	if (*unit == ' ') {
+		char label[128];
+		snprintf(label, sizeof label, "%s (%s)", r->label, unit + 1);
+		tui_cell(t, t->figures, y, 2, FIGURES_W - 4, label);
+	} else {
+		tui_cell(t, t->figures, y, 2, FIGURES_W - 4, r->label);
+	}
 	for (const char *c = r->value; c < unit && glyphs < room; c++, glyphs++)
 		for (int k = 0; k < 5; k++) {
 			const char *g = big_glyphs[(unsigned char)*c][k];
@@ -399,9 +402,22 @@ static int draw_big(struct tui *t, int y)
 		while (*missing == ' ')
 			missing++;
 	}
-	if (r->cue != NULL)
-		mvwprintw(t->figures, y + 6, 2, "! %s", r->cue);
+	if (r->cue != NULL) {
+		mvwaddstr(t->figures, y + 6, 2, "! ");
+		tui_cell(t, t->figures, y + 6, 4, FIGURES_W - 6, r->cue);
+	}
 	return 7;
+}
+
+/* A figure's row: its label in its column, its value after. */
+static void figure_line(struct tui *t, int y, bool sel,
+    const struct summary_row *r)
+{
+	mvwprintw(t->figures, y, 1, "%c%-*s", sel ? '>' : ' ', FIGURES_W - 3,
+	    "");
+	tui_cell(t, t->figures, y, 2, FIGURE_LABEL_W, r->label);
+	tui_cell(t, t->figures, y, 3 + FIGURE_LABEL_W, FIGURES_W - 4 -
+	    FIGURE_LABEL_W, r->value);
 }
 
 static void draw_figures(struct tui *t)
@@ -415,8 +431,7 @@ static void draw_figures(struct tui *t)
 	if (t->big && t->n_figs > 0) {
 		int used = draw_big(t, 1);
 		for (int i = 0, y = 1 + used; i < t->n_figs && y <= rows; i++, y++)
-			mvwprintw(t->figures, y, 1, "%c%-13.13s %.12s", i == t->fig_sel ?
-			    '>' : ' ', t->figs[i].label, t->figs[i].value);
+			figure_line(t, y, i == t->fig_sel, &t->figs[i]);
 		wnoutrefresh(t->figures);
 		return;
 	}
@@ -435,20 +450,20 @@ static void draw_figures(struct tui *t)
 	    i++) {
 		const struct summary_row *r = &t->figs[i];
 		bool sel = t->focus == AREA_FIGURES && i == t->fig_sel;
-		char line[96];
-		snprintf(line, sizeof line, "%c%-13.13s %s", sel ? '>' : ' ',
-		    r->label, r->value);
 		if (sel)
 			wattron(t->figures, A_REVERSE);
 		if (y >= 1)
-			mvwaddnstr(t->figures, y, 1, line, FIGURES_W - 2);
+			figure_line(t, y, sel, r);
 		y++;
 		if (sel)
 			wattroff(t->figures, A_REVERSE);
 		if (r->was[0] != '\0') {
-			if (y >= 1 && y <= rows)
-				mvwprintw(t->figures, y, 3, "%-12.12s %.*s", t->compare_what,
-				    FIGURES_W - 19, r->was);
+			if (y >= 1 && y <= rows) {
+				tui_cell(t, t->figures, y, 3, FIGURE_LABEL_W - 1,
+				    t->compare_what);
+				tui_cell(t, t->figures, y, 3 + FIGURE_LABEL_W,
+				    FIGURES_W - 4 - FIGURE_LABEL_W, r->was);
+			}
 			y++;
 		}
 		if (r->cue != NULL && y < 1) {
@@ -458,7 +473,8 @@ static void draw_figures(struct tui *t)
 			 * to it. */
 			attr_t a = A_BOLD | (t->colour ? COLOR_PAIR(COL_TROUBLE) : 0);
 			wattron(t->figures, a);
-			mvwprintw(t->figures, y++, 3, "! %.*s", FIGURES_W - 7, r->cue);
+			mvwaddstr(t->figures, y, 3, "! ");
+			tui_cell(t, t->figures, y++, 5, FIGURES_W - 7, r->cue);
 			wattroff(t->figures, a);
 		}
 		for (const char *p = r->missing; *p != '\0' && y <= rows;) {

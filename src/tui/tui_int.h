@@ -39,6 +39,7 @@ struct tui {
 	bool gone;        /* killed, hung up, or the terminal lost */
 	bool big;         /* the selected figure in big digits */
 	bool compare;     /* each figure beside the saved file's (`diff`) */
+	int cuts;         /* cells tui_cell() had to cut */
 	const char *compare_what;   /* the row's word: "saved", "start" */
 	int fps;             /* of the flight display */
 	int w, h;
@@ -176,6 +177,14 @@ int tui_width(const char *text);
 /* text in at most cols columns (at least 4), into out: whole when it
  * fits, else cut between characters and ended with "..."; returns out. */
 const char *tui_cut(const char *text, int cols, char *out, size_t size);
+
+/* Draws text in w from (y, x) within width columns: the one way a cell of
+ * text is drawn where it may not fit. Whole when it fits; else by the
+ * rule, what is in parentheses left out; else cut, ended with "...", and
+ * the cut noted (t->cuts, and a line in the file RBT_CUT_LOG names, for
+ * the test that looks at every screen). The columns it took. */
+int tui_cell(struct tui *t, WINDOW *w, int y, int x, int width,
+    const char *text);
 
 /* How much of text (bytes) fits a row of width columns, broken at a space
  * when one is in the second half. */

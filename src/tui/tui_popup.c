@@ -121,6 +121,62 @@ const char *tui_cut(const char *text, int cols, char *out, size_t size)
 	return out;
 }
 
+/* text by the rule a cell shortens by: an aside in parentheses after a
+ * space left out (a unit's "kg/(kN h)" stays whole), spaces made single;
+ * into out. */
+static void shorter_by_rule(const char *text, char *out, size_t size)
+{
+	size_t n = 0;
+	int depth = 0;
+
+	for (const char *p = text; *p != '\0' && n + 1 < size; p++) {
+		if (*p == '(' && (depth > 0 || (p > text && p[-1] == ' ')))
+			depth++;
+		else if (*p == ')' && depth > 0)
+			depth--;
+		else if (depth == 0 && !(*p == ' ' && (n == 0 || out[n - 1] == ' ')))
+			out[n++] = *p;
+	}
+	while (n > 0 && out[n - 1] == ' ')
+		n--;
+	out[n] = '\0';
+}
+
+/* A cut the rule could not avoid: counted, and written where RBT_CUT_LOG
+ * says (a test's file), as "width|text". */
+static void note_cut(struct tui *t, const char *text, int width)
+{
+	const char *log = getenv("RBT_CUT_LOG");
+	FILE *f;
+
+	t->cuts++;
+	if (log == NULL || log[0] == '\0' || (f = fopen(log, "a")) == NULL)
+		return;
+	fprintf(f, "%d|%s\n", width, text);
+	fclose(f);
+}
+
+int tui_cell(struct tui *t, WINDOW *w, int y, int x, int width,
+    const char *text)
+{
+	char shorter[1024], cut[1024];
+	const char *drawn = text;
+
+	if (width <= 0)
+		return 0;
+	if (tui_width(text) > width) {
+		shorter_by_rule(text, shorter, sizeof shorter);
+		drawn = shorter;
+		if (tui_width(shorter) > width) {
+			note_cut(t, text, width);
+			drawn = width >= 4 ? tui_cut(shorter, width, cut, sizeof cut) :
+			    shorter;
+		}
+	}
+	mvwaddnstr(w, y, x, drawn, tui_fit(drawn, width));
+	return tui_width(drawn) < width ? tui_width(drawn) : width;
+}
+
 int tui_wrap(const char *text, int width)
 {
 	int fit = tui_fit(text, width);

@@ -119,7 +119,7 @@ wait_for "w opens the wing designer" "Wing designer: wing, panel 1 of 2"
 wait_for "with the wing drawn from above" "from above"
 wait_for "and from ahead" "from ahead"
 wait_for "and its section" "section NACA 2412"
-wait_for "and the figures it moves, stall onset among them" "stall starts root"
+wait_for "and the figures it moves, stall onset among them" "stall at  *root"
 keys_times 6 Down
 wait_for "Down walks the parameters to the span" "> span .*2.5 m"
 wait_for "each with its limits and meaning" "0.05 to 40 m: root to tip"
@@ -191,7 +191,7 @@ wait_for "a fixed-pitch propeller has a pitch" "propeller pitch .*0.79"
 keys_times 12 Down
 keys Right
 wait_for "made constant-speed" "> fixed pitch .* no"
-wait_for "it has a design speed instead" "propeller design .*55 m/s"
+wait_for "it has a design speed instead" "prop design speed .*55 m/s"
 wait_gone "and no pitch" "propeller pitch "
 keys Escape
 wait_gone "and Esc leaves it" "Part designer: engine"
