@@ -90,7 +90,8 @@ static const struct key_binding bindings[] = {
 	{ AREA_DESIGNER, "Enter", ACT_APPLY, NULL,
 	  "keep the changes (each one a 'set' command) and go back", "apply" },
 	{ AREA_DESIGNER, "Esc", ACT_CLOSE, NULL,
-	  "go back without the changes", "cancel" },
+	  "go back without the changes, saying which ('u' in the hangar "
+	  "then brings them back)", "cancel" },
 	{ AREA_DESIGNER, "?", ACT_HELP, NULL, "every key", "keys" },
 
 	/* The tag: pulled a notch at a time, the warnings read first. */

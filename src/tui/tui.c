@@ -451,6 +451,10 @@ static void do_binding(struct tui *t, const struct key_binding *b)
 			    "'why'; try another." : "No part is selected.");
 			return;
 		}
+		/* Right after Esc dropped a designer's changes, 'u' brings them
+		 * back rather than undoing what came before. */
+		if (strcmp(line, "undo") == 0 && designer_restore_dropped(t))
+			return;
 		tui_run_command(t, line);
 		return;
 	case ACT_PROMPT:

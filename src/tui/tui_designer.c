@@ -782,39 +782,93 @@ static void type_key(struct designer *g, const char *name, int kind, wint_t ch)
 /* --- The loop ----------------------------------------------------------- */
 
 /* Enter: the changes made on the real design, one `set` each. */
-static void apply(struct designer *g)
+/* Runs the n lines on the design as one undo step, part id's mass then
+ * set to mass (the copy's, where a later change of area scaled a mass
+ * set before it), saying text after. */
+static void replay(struct tui *t, const char *id, char lines[][TUI_PROMPT_MAX],
+    int n, double mass, const char *text)
 {
-	struct tui *t = g->t;
-	const struct design_part *want = part_of(g);
 	const struct design *d;
-	double mass = want != NULL ? want->mass_kg : NAN;
 	int i;
 
+	session_begin_batch(t->s);
+	tui_run_quietly(t, lines, n, text);
+	d = session_design(t->s);
+	i = d != NULL ? design_find_part(d, id) : -1;
+	if (i >= 0 && isfinite(mass) && fabs(d->parts[i].mass_kg - mass) >
+	    1e-9 * fmax(mass, 1.0)) {
+		char fix[1][TUI_PROMPT_MAX];
+		snprintf(fix[0], sizeof fix[0], "set %s mass_kg %.9g", id, mass);
+		tui_run_quietly(t, fix, 1, text);
+	}
+	session_end_batch(t->s);
+}
+
+static void apply(struct designer *g)
+{
+	const struct design_part *want = part_of(g);
 	static char lines[DONE_MAX + 1][TUI_PROMPT_MAX];
 	char text[128];
-	int n = 0;
 
 	if (g->n_done == 0)
 		return;
-	for (i = 0; i < g->n_done; i++)
-		snprintf(lines[n++], sizeof lines[0], "%s", g->done[i].line);
+	for (int i = 0; i < g->n_done; i++)
+		snprintf(lines[i], sizeof lines[0], "%s", g->done[i].line);
 	snprintf(text, sizeof text, "The designer's %d change%s kept: 'u' "
 	    "takes %s back.", g->n_done, g->n_done == 1 ? "" : "s",
 	    g->n_done == 1 ? "it" : "them all");
-	/* One undo step for all of it, as it was one edit. */
-	session_begin_batch(t->s);
-	tui_run_quietly(t, lines, n, text);
-	/* A mass set and then scaled by a later area change on the copy ends
-	 * where the copy's did. */
-	d = session_design(t->s);
-	i = d != NULL ? design_find_part(d, g->id) : -1;
-	if (i >= 0 && isfinite(mass) && fabs(d->parts[i].mass_kg - mass) >
-	    1e-9 * fmax(mass, 1.0)) {
-		snprintf(lines[0], sizeof lines[0], "set %s mass_kg %.9g", g->id,
-		    mass);
-		tui_run_quietly(t, lines, 1, text);
+	replay(g->t, g->id, lines, g->n_done, want != NULL ? want->mass_kg : NAN,
+	    text);
+}
+
+/* Esc: the changes kept aside for the hangar's 'u', and said, each by
+ * what it changed ("span_m on panel 1, taper"). */
+static void drop(struct designer *g)
+{
+	struct tui *t = g->t;
+	const struct design_part *p = part_of(g);
+	char what[600] = "", text[800];
+
+	t->n_dropped = 0;
+	if (g->n_done == 0)
+		return;
+	for (int i = 0; i < g->n_done && i < TUI_DROPPED_MAX; i++) {
+		const char *at = strchr(g->done[i].key, '@');
+		size_t used = strlen(what);
+		snprintf(t->dropped[t->n_dropped++], TUI_PROMPT_MAX, "%s",
+		    g->done[i].line);
+		if (at != NULL)
+			snprintf(what + used, sizeof what - used, "%s%.*s on panel %s",
+			    used ? ", " : "", (int)(at - g->done[i].key),
+			    g->done[i].key, at + 1);
+		else
+			snprintf(what + used, sizeof what - used, "%s%s", used ? ", " :
+			    "", g->done[i].key);
 	}
-	session_end_batch(t->s);
+	snprintf(t->dropped_id, sizeof t->dropped_id, "%s", g->id);
+	t->dropped_mass = p != NULL ? p->mass_kg : NAN;
+	t->dropped_generation = session_generation(t->s);
+	snprintf(text, sizeof text, "The designer's %d change%s dropped (%s): "
+	    "'u' brings %s back.", g->n_done, g->n_done == 1 ? "" : "s", what,
+	    g->n_done == 1 ? "it" : "them");
+	tui_say(t, text);
+}
+
+bool designer_restore_dropped(struct tui *t)
+{
+	char text[128];
+	int n = t->n_dropped;
+
+	if (n == 0 || session_generation(t->s) != t->dropped_generation) {
+		t->n_dropped = 0;
+		return false;
+	}
+	t->n_dropped = 0;
+	snprintf(text, sizeof text, "The designer's %d change%s put back: 'u' "
+	    "takes %s away again.", n, n == 1 ? "" : "s", n == 1 ? "it" :
+	    "them");
+	replay(t, t->dropped_id, t->dropped, n, t->dropped_mass, text);
+	return true;
 }
 
 void designer_screen(struct tui *t, const char *id)
@@ -925,8 +979,7 @@ void designer_screen(struct tui *t, const char *id)
 			break;
 		default:
 			done = true;     /* Esc: the copy goes, unused */
-			if (g.n_done > 0)
-				tui_say(t, "The designer's changes were dropped.");
+			drop(&g);
 			break;
 		}
 	}

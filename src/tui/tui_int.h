@@ -32,6 +32,8 @@
 
 enum tui_colour { COL_TROUBLE = 1, COL_MARK, COL_TITLE };
 
+#define TUI_DROPPED_MAX 64
+
 struct tui {
 	struct session *s;
 	bool ascii, colour, quit;
@@ -40,6 +42,14 @@ struct tui {
 	bool big;         /* the selected figure in big digits */
 	bool compare;     /* each figure beside the saved file's (`diff`) */
 	int cuts;         /* cells tui_cell() had to cut */
+	/* The designer's changes Esc dropped, as the commands Enter would
+	 * have run, while the design is as it was then: the hangar's 'u'
+	 * puts them back. */
+	int n_dropped;
+	char dropped[TUI_DROPPED_MAX][TUI_PROMPT_MAX];
+	char dropped_id[DESIGN_ID_SIZE];
+	double dropped_mass;
+	unsigned long dropped_generation;
 	const char *compare_what;   /* the row's word: "saved", "start" */
 	int fps;             /* of the flight display */
 	int w, h;
@@ -129,6 +139,9 @@ void catalog_screen(struct tui *t);
  * design, with live drawings and figures; Enter keeps the changes as `set`
  * commands, Esc drops them. */
 void designer_screen(struct tui *t, const char *id);
+/* The designer's changes Esc last dropped, put back as one undo step,
+ * when the design is still as it was then; false when there are none. */
+bool designer_restore_dropped(struct tui *t);
 
 /* tui_flight.c: the tag with the preflight warnings, pulled a notch at a
  * time; the flight display in real time; the debrief as a page. */

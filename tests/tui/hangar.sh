@@ -136,8 +136,16 @@ wait_for "PgDn goes to the next panel" "panel 2 of 2"
 keys PgDn
 wait_for "then to all panels at once" "all 2 panels"
 keys Escape
-wait_for "Esc drops the changes" "The designer's changes were dropped"
+wait_for "Esc drops the changes, saying which" \
+    "The designer's 1 change dropped (span_m on panel 1)"
+wait_for "...and how to bring them back" "'u' brings it back"
 wait_for "and the design is as it was" "static margin 23.5 % MAC"
+keys u
+wait_for "u right after brings the dropped changes back" \
+    "The designer's 1 change put back"
+wait_for "...the span of 3.2 m with them" "span  *12.40 m\|static margin 2[0-2]"
+keys u
+wait_for "u again takes them away" "static margin 23.5 % MAC"
 keys w
 wait_for "the designer again" "Wing designer: wing"
 keys_times 6 Down
