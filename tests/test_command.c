@@ -696,6 +696,13 @@ static void test_summary_and_keys(void **state)
 	assert_string_equal(why, "no design is open");
 	assert_int_equal(run(*state, "open trainer"), CMD_OK);
 	count = summary_rows(*state, NULL, rows, why, sizeof why);
+	/* Each row that is one figure names it by analyze's key. */
+	for (int i = 0; i < count; i++)
+		if (summary_key_of(&rows[i]) != NULL &&
+		    mission_figure_from_key(summary_key_of(&rows[i])) < 0)
+			fail_msg("'%s' names no figure '%s'", rows[i].label,
+			    summary_key_of(&rows[i]));
+	assert_string_equal(summary_key_of(&rows[0]), "mass_kg");
 	assert_true(count >= 10);
 	/* At its maximum takeoff mass, with the load that brings it there. */
 	assert_string_equal(rows[0].value, "1157.0 kg");

@@ -152,6 +152,20 @@ static void moved(const struct design *d, const struct sensitivity_knob *k,
 
 	*out = *d;
 	p = &out->parts[k->part];
+	if (k->panel == SENSITIVITY_ALL_PANELS) {
+		/* Every panel as one, as `set --panel all --together` moves
+		 * them: the spans and chords scaled, the rest shifted. */
+		bool scale = strcmp(k->param->key, "span_m") == 0 ||
+		    strcmp(k->param->key, "root_chord_m") == 0;
+		double area = design_part_planform_area(p);
+		for (int side = SIDE_LEFT; side <= SIDE_RIGHT; side++)
+			for (int i = 0; i < p->n_panels[side]; i++) {
+				double *x = design_param_ref(k->param, &p->panels[side][i]);
+				*x = scale ? *x * (k->value + h) / k->value : *x + h;
+			}
+		design_follow_area(p, area);
+		return;
+	}
 	if (k->panel < 0) {
 		*design_param_ref(k->param, p) = k->value + h;
 		return;
@@ -219,6 +233,66 @@ bool sensitivity_find(struct session *s, const struct cmd_call *c,
 		}
 	}
 	qsort(out->knobs, (size_t)out->n_knobs, sizeof out->knobs[0], by_rank);
+	return true;
+}
+
+bool sensitivity_step(struct session *s, const struct design *d, int part,
+    int panel, const struct design_param *q, double step, enum req_figure f,
+    double *h, double *change)
+{
+	static struct design stepped;
+	struct sensitivity_knob k;
+	struct perf_conditions pc;
+	const struct design_part *p = &d->parts[part];
+	double base, now;
+	char err[256];
+
+	memset(&k, 0, sizeof k);
+	k.part = part;
+	k.panel = panel;
+	k.param = q;
+	k.step = step;
+	if (panel == SENSITIVITY_ALL_PANELS && strcmp(q->key, "span_m") == 0)
+		for (int i = 0; i < p->n_panels[SIDE_RIGHT]; i++)
+			k.value += p->panels[SIDE_RIGHT][i].span_m;
+	else
+		k.value = design_param_get(q, panel < 0 ? (const void *)p :
+		    (const void *)&p->panels[SIDE_RIGHT][panel ==
+		    SENSITIVITY_ALL_PANELS ? 0 : panel]);
+	*h = k.value + step <= q->max ? step : -step;
+	if (k.value == 0.0 && panel == SENSITIVITY_ALL_PANELS &&
+	    (strcmp(q->key, "span_m") == 0 || strcmp(q->key, "root_chord_m") == 0))
+		return false;
+	moved(d, &k, *h, &stepped);
+	if (!design_check(&stepped, err, sizeof err))
+		return false;
+	cmd_figures_at(s, NULL, d, &f, 1, &base, &pc);
+	cmd_figures_at(s, NULL, &stepped, &f, 1, &now, &pc);
+	*change = now - base;
+	return isfinite(*change);
+}
+
+bool sensitivity_step_words(struct session *s, const struct design *d,
+    int part, int panel, const struct design_param *q, double step,
+    const char *key, char *buf, size_t size)
+{
+	int f = mission_figure_from_key(key);
+	double h, change;
+	char by[64], typed[96];
+
+	if (f < 0 || !sensitivity_step(s, d, part, panel, q, step,
+	    (enum req_figure)f, &h, &change))
+		return false;
+	report_typed_pair(s, fabs(h), q->unit, false, typed, sizeof typed);
+	report_format_in(s, fabs(change), cmd_figure_qty((enum req_figure)f), by,
+	    sizeof by);
+	if (strspn(by, "0.") == strcspn(by, " "))
+		snprintf(buf, size, "a step, %c%s: %s the same as shown",
+		    h > 0 ? '+' : '-', typed, mission_figure_label((enum req_figure)f));
+	else
+		snprintf(buf, size, "a step, %c%s: %s %c%s", h > 0 ? '+' : '-',
+		    typed, mission_figure_label((enum req_figure)f), change < 0 ?
+		    '-' : '+', by);
 	return true;
 }
 

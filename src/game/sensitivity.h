@@ -47,4 +47,22 @@ struct sensitivity {
 bool sensitivity_find(struct session *s, const struct cmd_call *c,
     const struct design *d, int only, bool mission, struct sensitivity *out);
 
+/* In a knob's panel: every panel at once, moved as `set --panel all
+ * --together` moves them. */
+#define SENSITIVITY_ALL_PANELS (-2)
+
+/* What one step of parameter q of d's part (on panel, from 0; -1 the
+ * part's own; SENSITIVITY_ALL_PANELS) does to figure f at the session's
+ * conditions: the step taken into *h (down at the top of the range) and
+ * the change (SI) into *change; false when it cannot be found. */
+bool sensitivity_step(struct session *s, const struct design *d, int part,
+    int panel, const struct design_param *q, double step, enum req_figure f,
+    double *h, double *change);
+/* The same in words for the figure of key (mission_figure_from_key()),
+ * in s's units: "a step, +0.1 m: stall speed -0.21 m/s"; false when it
+ * cannot be found. */
+bool sensitivity_step_words(struct session *s, const struct design *d,
+    int part, int panel, const struct design_param *q, double step,
+    const char *key, char *buf, size_t size);
+
 #endif

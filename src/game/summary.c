@@ -12,6 +12,30 @@
 #include "commands.h"
 #include "report.h"
 
+const char *summary_key_of(const struct summary_row *r)
+{
+	static const char *const keys[][2] = {
+		{ "mass", "mass_kg" }, { "static margin", "static_margin" },
+		{ "wing loading", "wing_loading_n_m2" },
+		{ "power/weight", "power_to_weight_w_kg" },
+		{ "thrust/weight", "thrust_to_weight" }, { "C_D0", "cd0" },
+		{ "Oswald e", "oswald_e" }, { "stall speed", "stall_speed_m_s" },
+		{ "best L/D", "best_ld" }, { "  at", "best_ld_speed_m_s" },
+		{ "best climb", "max_climb_rate_m_s" }, { "range", "range_m" },
+		{ "takeoff roll", "takeoff_ground_roll_m" },
+		{ "wing area", "wing_area_m2" }, { "span", "span_m" },
+		{ "aspect ratio", "aspect_ratio" }, { "mean chord", "mac_m" },
+		{ "C_L,max", "cl_max_clean" }, { "top speed", "max_level_speed_m_s" },
+		{ "stall starts", "stall_starts_span_fraction" },
+		{ "cruise Mach", "cruise_mach" },
+	};
+
+	for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+		if (strcmp(r->label, keys[i][0]) == 0)
+			return keys[i][1];
+	return NULL;
+}
+
 static struct summary_row *add(struct session *s, struct summary_row *rows,
     int *n, const char *label, double si, enum qty q, const char *why)
 {

@@ -38,4 +38,8 @@ int summary_rows_of(struct session *s, const struct design *d,
     enum summary_set set, struct summary_row *rows, char *why,
     size_t why_size);
 
+/* The key of `analyze` (and of `mission figures`) row r shows, or NULL
+ * for a row that is not one figure ("trim", "engine", "day"). */
+const char *summary_key_of(const struct summary_row *r);
+
 #endif

@@ -24,6 +24,8 @@
 
 #include "../game/command.h"
 #include "../game/report.h"
+#include "../game/sensitivity.h"
+#include "../game/summary.h"
 #include "../mission/mission.h"
 #include "../model/design.h"
 #include "../physics/airfoil.h"
@@ -33,7 +35,8 @@
 #define ROWS_MAX 48
 #define DONE_MAX 64
 #define LEFT_W 47
-#define ABOUT_ROWS 2      /* the selected row's limits and meaning */
+#define ABOUT_ROWS 3      /* the selected row's limits and meaning, and
+                           * what a step of it does */
 #define SLIDER_W 9
 #define LABEL_W 17
 /* Where a row's value starts: "> ", the label, the slider. */
@@ -485,12 +488,52 @@ static void draw_rows(struct designer *g, int top, int height)
 	}
 }
 
+/* What one step of the selected row does to the figure selected in the
+ * hangar (the stall speed while the selection is on the mass, where it
+ * starts, or on a row that is not one figure), into
+ * buf: "a step, +0.1 m: stall speed -0.21 m/s". Found again only when the
+ * row, the panel or the copy changed. */
+static void step_effect(struct designer *g, const struct row *r, char *buf,
+    size_t size)
+{
+	static char said[160];
+	static int at_sel = -1, at_panel = -1;
+	static unsigned long at_generation;
+	static const struct design_param *at_param;
+	const struct design *d = session_design(g->copy);
+	struct tui *t = g->t;
+	/* The first row, the mass, is where the selection starts: not a
+	 * choice of the player's. */
+	const char *key = t->n_figs > 0 && t->fig_sel > 0 ?
+	    summary_key_of(&t->figs[t->fig_sel]) : NULL;
+	int part = d != NULL ? design_find_part(d, g->id) : -1;
+
+	buf[0] = '\0';
+	if (r->param == NULL || part < 0)
+		return;
+	if (at_sel == g->sel && at_panel == g->panel && at_param == r->param &&
+	    at_generation == session_generation(g->copy)) {
+		snprintf(buf, size, "%s", said);
+		return;
+	}
+	at_sel = g->sel;
+	at_panel = g->panel;
+	at_param = r->param;
+	at_generation = session_generation(g->copy);
+	if (!sensitivity_step_words(t->s, d, part, r->param->scope == PARAM_PART ?
+	    -1 : g->panel < g->n_panels ? g->panel : SENSITIVITY_ALL_PANELS,
+	    r->param, total_span(g, r) ? r->step_all : r->step, key != NULL ?
+	    key : "stall_speed_m_s", said, sizeof said))
+		said[0] = '\0';
+	snprintf(buf, size, "%s", said);
+}
+
 /* The selected row's limits and meaning, on the line under the list. */
 static void draw_about(struct designer *g, int y)
 {
 	const struct row *r = &g->rows[g->sel];
 	const struct mission *m = session_mission(g->t->s);
-	char text[256], leeway[96] = "";
+	char text[256], leeway[96] = "", effect[200];
 	double lo = 0.0, hi = 0.0;
 
 	/* The mission's range first: it is the one that counts here. */
@@ -518,13 +561,18 @@ static void draw_about(struct designer *g, int y)
 		    r->word[1] == 'a' ? "a NACA 4- or 5-digit code: type it" :
 		    "Left and Right choose");
 	mvwhline(g->win, y, 1, '-', LEFT_W - 1);
-	/* Wrapped over the rows under the line; what does not fit ends at a
-	 * word with where the whole of it is said. */
+	step_effect(g, r, effect, sizeof effect);
+	if (effect[0] != '\0')
+		tui_cell(g->t, g->win, y + ABOUT_ROWS, 1, LEFT_W - 2, effect);
+	/* Wrapped over the rows under the line (all but the last when a step
+	 * is said there); what does not fit ends at a word with where the
+	 * whole of it is said. */
 	{
 		const char *p = text;
-		for (int row = 1; row <= ABOUT_ROWS && *p != '\0'; row++) {
+		int rows = effect[0] != '\0' ? ABOUT_ROWS - 1 : ABOUT_ROWS;
+		for (int row = 1; row <= rows && *p != '\0'; row++) {
 			int cut = tui_wrap(p, LEFT_W - 2);
-			if (row == ABOUT_ROWS && p[cut] != '\0') {
+			if (row == rows && p[cut] != '\0') {
 				char more[64];
 				snprintf(more, sizeof more, "... ('show %.20s %.24s')",
 				    g->id, r->param != NULL ? r->param->key : r->word);
