@@ -3,10 +3,12 @@
  * menu library), and a card about the highlighted one beside it. The card
  * is a part of the grid's window, so the cursor can stay on the item (where
  * a braille display reads) while the card changes.
- * Enter pins the card, so it stays on that part while the cursor looks at
- * others; Enter again unpins it. 'a' adds the highlighted part with the
+ * Enter pins the card, so it stays on that part, above, while the cursor
+ * looks at others, each on a card under it with its mass beside the
+ * pinned one's: two parts compared; Enter again unpins it. 'a' adds the highlighted part with the
  * `add` command, and the hangar selects it.
  */
+#include <math.h>
 #include <menu.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,12 +22,24 @@
 
 #define CARD_W 34
 
-/* The card: a part's name, kind, mass and what it is, wrapped. */
+/* An entry's mass, its tanks' fuel in. */
+static double entry_mass(const struct catalog_entry *e)
+{
+	double mass = 0.0;
+
+	for (int i = 0; i < e->n_parts; i++)
+		mass += e->parts[i].mass_kg + (e->parts[i].type == PART_TANK ?
+		    e->parts[i].fuel_kg : 0.0);
+	return mass;
+}
+
+/* The card: a part's name, kind, mass (and how it stands to the pinned
+ * part's, when one is: against) and what it is, wrapped. */
 static void draw_card(struct tui *t, WINDOW *w, const struct catalog_entry *e,
-    bool pinned)
+    const char *title, const struct catalog_entry *against)
 {
 	int inner = CARD_W - 4, y = 1, h = getmaxy(w);
-	double mass = 0.0;
+	double mass = entry_mass(e);
 	char value[48];
 	/* The catalog's words, shown by the rule for text from outside. */
 	char *name = tui_shown_dup(t, e->name);
@@ -34,7 +48,7 @@ static void draw_card(struct tui *t, WINDOW *w, const struct catalog_entry *e,
 
 	werase(w);
 	tui_box(t, w);
-	mvwprintw(w, 0, 2, " %s ", pinned ? "pinned (Enter unpins)" : "the part");
+	mvwprintw(w, 0, 2, " %s ", title);
 	wattron(w, A_BOLD);
 	for (p = name; *p != '\0' && y < h - 1; y++) {
 		int cut = tui_wrap(p, inner);
@@ -43,13 +57,21 @@ static void draw_card(struct tui *t, WINDOW *w, const struct catalog_entry *e,
 			;
 	}
 	wattroff(w, A_BOLD);
-	for (int i = 0; i < e->n_parts; i++)
-		mass += e->parts[i].mass_kg + (e->parts[i].type == PART_TANK ?
-		    e->parts[i].fuel_kg : 0.0);
 	report_format_in(t->s, mass, Q_MASS, value, sizeof value);
 	if (y < h - 1)
 		mvwprintw(w, y++, 2, "%s, %s", catalog_category_name(e->category),
 		    value);
+	if (against != NULL && y < h - 1) {
+		double by = mass - entry_mass(against);
+		char diff[48], line[96];
+		report_format_in(t->s, fabs(by), Q_MASS, diff, sizeof diff);
+		if (by == 0.0)
+			snprintf(line, sizeof line, "as heavy as the pinned one");
+		else
+			snprintf(line, sizeof line, "%s %s than pinned", diff,
+			    by > 0.0 ? "heavier" : "lighter");
+		tui_cell(t, w, y++, 2, inner, line);
+	}
 	y++;
 	for (p = about; *p != '\0' && y < h - 1; y++) {
 		int cut = tui_wrap(p, inner);
@@ -188,8 +210,29 @@ void catalog_screen(struct tui *t)
 		wint_t ch;
 		char name[32], line[TUI_PROMPT_MAX];
 
-		e = item_userptr(items[pinned >= 0 ? pinned : cur]);
-		draw_card(t, g.card, e, pinned >= 0);
+		e = item_userptr(items[cur]);
+		if (pinned >= 0 && pinned != cur) {
+			/* Two cards: the pinned part above, the one looked at under
+			 * it, compared. */
+			int half = getmaxy(g.card) / 2;
+			const struct catalog_entry *pin = item_userptr(items[pinned]);
+			WINDOW *top = derwin(g.card, half, CARD_W, 0, 0);
+			WINDOW *low = derwin(g.card, getmaxy(g.card) - half, CARD_W,
+			    half, 0);
+			if (top != NULL && low != NULL) {
+				draw_card(t, top, pin, "pinned (Enter unpins)", NULL);
+				draw_card(t, low, e, "the part", pin);
+				wsyncup(top);
+				wsyncup(low);
+			}
+			if (top != NULL)
+				delwin(top);
+			if (low != NULL)
+				delwin(low);
+		} else {
+			draw_card(t, g.card, e, pinned >= 0 ? "pinned (Enter unpins)" :
+			    "the part", NULL);
+		}
 		wsyncup(g.card);      /* the card's changes reach the frame's rows */
 		pos_menu_cursor(menu);
 		wnoutrefresh(g.frame);

@@ -39,6 +39,8 @@ screens() {
 	designers "$1, the trainer" 11
 	keys a
 	wait_for "$1: the catalog" "The catalog"
+	keys Enter Down Down
+	wait_for "$1: a pinned part beside the one looked at" "than pinned"
 	keys Escape
 	keys A
 	wait_for "$1: the analysis's page" "Esc closes"

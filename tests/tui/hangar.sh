@@ -93,6 +93,8 @@ wait_for "Enter pins the card" "pinned (Enter unpins)"
 keys Down
 wait_for "a pinned card stays on its part" "> Pressurised small-jet fuselage"
 wait_for "...still the pinned one" "│ Slim glider fuselage *│"
+wait_for "...and under it the part looked at, compared with it" \
+    "630.0 kg heavier than pinned"
 t resize-window -t game -x 110 -y 30
 wait_for "a resize lays the grid out again, the highlight where it was" \
     "^│ > Pressurised small-jet fuselage  *│ fuselages, 70.0 kg  *│ │$"
