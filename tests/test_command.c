@@ -1427,6 +1427,32 @@ static void test_panels_together(void **state)
 	}
 }
 
+static int count_char(const char *text, char c)
+{
+	int n = 0;
+
+	for (const char *p = text; *p != '\0'; p++)
+		n += *p == c;
+	return n;
+}
+
+/* A part added is drawn where it sits: baggage is a '+' of its own, and
+ * the key says what a '+' is. */
+static void test_added_loads_are_drawn(void **state)
+{
+	struct session *s = *state;
+	int before;
+
+	assert_int_equal(run(s, "open trainer"), CMD_OK);
+	assert_int_equal(run(s, "view top"), CMD_OK);
+	before = count_char(out.text, '+');
+	expect_output("+ a load: crew, payload, fuel, battery");
+	assert_int_equal(run(s, "add payload-baggage"), CMD_OK);
+	assert_int_equal(run(s, "move payload 4.6 0 0.9"), CMD_OK);
+	assert_int_equal(run(s, "view top"), CMD_OK);
+	assert_int_equal(count_char(out.text, '+'), before + 1);
+}
+
 /* The mass and the flaps are conditions too: set once, every answer is
  * at them (the header, figures, why, the Now line, the flight and its
  * debrief), and a mass the parts already exceed is refused. */
@@ -1884,6 +1910,8 @@ int main(void)
 		    teardown),
 		cmocka_unit_test_setup_teardown(test_sensitivity, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_panels_together, setup,
+		    teardown),
+		cmocka_unit_test_setup_teardown(test_added_loads_are_drawn, setup,
 		    teardown),
 		cmocka_unit_test_setup_teardown(test_written_texts_in_units, setup,
 		    teardown),

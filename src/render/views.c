@@ -287,6 +287,32 @@ static void draw_mark(struct grid *g, const struct frame *f, enum view v,
 	grid_put(g, x, y, ch);
 }
 
+/* The loads where they sit, each a '+': crew, payload and equipment (not
+ * the gear, which is drawn by its wheels' place in the figures, not here),
+ * tanks, batteries. Marks drawn after them stay on top. */
+static void draw_loads(struct grid *g, const struct frame *f, enum view v,
+    const struct airplane_def *a)
+{
+	for (int i = 0; i < a->n_masses; i++) {
+		const struct point_mass_def *m = &a->masses[i];
+		const double p[3] = { m->x_m, m->y_m, m->z_m };
+		if (m->mass_kg <= 0.0 || (a->gear.present && m->x_m == a->gear.x_m &&
+		    m->y_m == a->gear.y_m && m->z_m == a->gear.z_m))
+			continue;
+		draw_mark(g, f, v, p, '+');
+	}
+	for (int i = 0; i < a->n_tanks; i++) {
+		const double p[3] = { a->tanks[i].x_m, a->tanks[i].y_m,
+			a->tanks[i].z_m };
+		draw_mark(g, f, v, p, '+');
+	}
+	for (int i = 0; i < a->n_batteries; i++) {
+		const double p[3] = { a->batteries[i].x_m, a->batteries[i].y_m,
+			a->batteries[i].z_m };
+		draw_mark(g, f, v, p, '+');
+	}
+}
+
 /* C and N: each in its cell, or, when they fall in one, side by side so
  * that neither hides the other: from the side in their true order (C
  * ahead of N: stable), from above across the centre line. */
@@ -364,6 +390,7 @@ void render_airplane_camera(struct grid *g, const struct airplane_def *a,
 		    (struct pt){ 0.0, 0.0 };
 		draw_scene(g, &sc, &f, cam, marks != NULL && marks->cg ? &c : NULL);
 	}
+	draw_loads(g, &f, v, a);
 	if (marks != NULL) {
 		double np[3] = { marks->np_x_m, 0.0, marks->cg_m[2] };
 		if (marks->thrust)
