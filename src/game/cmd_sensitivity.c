@@ -287,12 +287,12 @@ bool sensitivity_step_words(struct session *s, const struct design *d,
 	report_format_in(s, fabs(change), cmd_figure_qty((enum req_figure)f), by,
 	    sizeof by);
 	if (strspn(by, "0.") == strcspn(by, " "))
-		snprintf(buf, size, "a step, %c%s: %s the same as shown",
-		    h > 0 ? '+' : '-', typed, mission_figure_label((enum req_figure)f));
+		snprintf(buf, size, "step %c%s: %s unchanged", h > 0 ? '+' : '-',
+		    typed, mission_figure_label((enum req_figure)f));
 	else
-		snprintf(buf, size, "a step, %c%s: %s %c%s", h > 0 ? '+' : '-',
-		    typed, mission_figure_label((enum req_figure)f), change < 0 ?
-		    '-' : '+', by);
+		snprintf(buf, size, "step %c%s: %s %c%s", h > 0 ? '+' : '-', typed,
+		    mission_figure_label((enum req_figure)f), change < 0 ? '-' : '+',
+		    by);
 	return true;
 }
 

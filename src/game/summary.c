@@ -26,6 +26,8 @@ const char *summary_key_of(const struct summary_row *r)
 		{ "wing area", "wing_area_m2" }, { "span", "span_m" },
 		{ "aspect ratio", "aspect_ratio" }, { "mean chord", "mac_m" },
 		{ "C_L,max", "cl_max_clean" }, { "top speed", "max_level_speed_m_s" },
+		{ "C_L,max flaps", "cl_max_flaps" },
+		{ "stall, flaps", "stall_speed_flaps_m_s" },
 		{ "stall starts", "stall_starts_span_fraction" },
 		{ "cruise Mach", "cruise_mach" },
 	};
@@ -80,22 +82,28 @@ static const char *margin_cue(double sm)
 
 /* A wing's or tail's figures: its shape, and what it does to the stall. */
 static int surface_rows(struct session *s, const struct perf_figures *f,
-    struct summary_row *rows, int n)
+    struct summary_row *rows, int n, bool flaps)
 {
 	add(s, rows, &n, "wing area", f->wing_area_m2, Q_AREA, "wing_loading");
 	add(s, rows, &n, "span", f->span_m, Q_LENGTH, "aspect_ratio");
 	add(s, rows, &n, "aspect ratio", f->aspect_ratio, Q_RATIO,
 	    "aspect_ratio");
 	add(s, rows, &n, "mean chord", f->mac_m, Q_LENGTH, "reynolds");
-	{
+	if (flaps) {
+		/* What a flap's sliders move: the figures with them down. */
+		add_fig(s, rows, &n, "C_L,max flaps", f, PERF_FIG_STALL,
+		    f->cl_max_flaps, Q_COEFF, "stall");
+		add_fig(s, rows, &n, "stall, flaps", f, PERF_FIG_STALL,
+		    f->stall_speed_flaps_mps, Q_SPEED, "stall");
+	} else {
 		struct summary_row *r = add_fig(s, rows, &n, "C_L,max", f,
 		    PERF_FIG_STALL, f->cl_max_clean, Q_COEFF, "stall");
 		if (r != NULL && perf_found(f, PERF_FIG_STALL) &&
 		    f->cl_max_trim_limited)
 			r->cue = "TRIM-LIMITED";
+		add_fig(s, rows, &n, "stall speed", f, PERF_FIG_STALL,
+		    f->stall_speed_mps, Q_SPEED, "stall");
 	}
-	add_fig(s, rows, &n, "stall speed", f, PERF_FIG_STALL,
-	    f->stall_speed_mps, Q_SPEED, "stall");
 	{
 		struct summary_row *r = add(s, rows, &n, "stall starts", NAN,
 		    Q_NUMBER, NULL);
@@ -190,8 +198,8 @@ int summary_rows_of(struct session *s, const struct design *d,
 		    sizeof r->missing);
 		return n;
 	}
-	if (set == SUMMARY_SURFACE)
-		return surface_rows(s, &f, rows, n);
+	if (set == SUMMARY_SURFACE || set == SUMMARY_SURFACE_FLAPS)
+		return surface_rows(s, &f, rows, n, set == SUMMARY_SURFACE_FLAPS);
 	if (set == SUMMARY_BODY)
 		return body_rows(s, &a, &f, rows, n);
 	add(s, rows, &n, "wing loading", f.wing_loading_npm2, Q_WING_LOADING,

@@ -28,7 +28,10 @@ struct summary_row {
 
 /* Which figures: the hangar's, or those a designer of a wing or tail, or
  * of a fuselage, watches. */
-enum summary_set { SUMMARY_HANGAR, SUMMARY_SURFACE, SUMMARY_BODY };
+enum summary_set { SUMMARY_HANGAR, SUMMARY_SURFACE, SUMMARY_BODY,
+	SUMMARY_SURFACE_FLAPS   /* the surface's with its flaps down: the
+	                         * landing flaps' C_L,max and stall speed */
+};
 
 /* The rows of design d (NULL: the open one). 0 with the reason in why
  * when there is none to show (no design, not an airplane yet). */

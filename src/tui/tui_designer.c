@@ -488,10 +488,17 @@ static void draw_rows(struct designer *g, int top, int height)
 	}
 }
 
+/* Whether row r sets a flap: its chord, span or kind. */
+static bool flap_row(const struct row *r)
+{
+	return (r->param != NULL && strncmp(r->param->key, "flap_", 5) == 0) ||
+	    (r->word != NULL && strcmp(r->word, "flap") == 0);
+}
+
 /* What one step of the selected row does to the figure selected in the
  * hangar (the stall speed while the selection is on the mass, where it
  * starts, or on a row that is not one figure), into
- * buf: "a step, +0.1 m: stall speed -0.21 m/s". Found again only when the
+ * buf: "step +0.1 m: stall speed -0.21 m/s". Found again only when the
  * row, the panel or the copy changed. */
 static void step_effect(struct designer *g, const struct row *r, char *buf,
     size_t size)
@@ -506,6 +513,8 @@ static void step_effect(struct designer *g, const struct row *r, char *buf,
 	 * choice of the player's. */
 	const char *key = t->n_figs > 0 && t->fig_sel > 0 ?
 	    summary_key_of(&t->figs[t->fig_sel]) : NULL;
+	const char *fallback = flap_row(r) ? "stall_speed_flaps_m_s" :
+	    "stall_speed_m_s";
 	int part = d != NULL ? design_find_part(d, g->id) : -1;
 
 	buf[0] = '\0';
@@ -523,7 +532,7 @@ static void step_effect(struct designer *g, const struct row *r, char *buf,
 	if (!sensitivity_step_words(t->s, d, part, r->param->scope == PARAM_PART ?
 	    -1 : g->panel < g->n_panels ? g->panel : SENSITIVITY_ALL_PANELS,
 	    r->param, total_span(g, r) ? r->step_all : r->step, key != NULL ?
-	    key : "stall_speed_m_s", said, sizeof said))
+	    key : fallback, said, sizeof said))
 		said[0] = '\0';
 	snprintf(buf, size, "%s", said);
 }
@@ -657,6 +666,8 @@ static const char *label_in(const char *label, int room)
 		{ "best climb", "climb", "climb" },
 		{ "cruise Mach", "Mach", "Mach" },
 		{ "aspect ratio", "aspect", "AR" },
+		{ "C_L,max flaps", "CLmax flaps", "CLmax fl" },
+		{ "stall, flaps", "stall flaps", "stall fl" },
 		{ "wing loading", "wing load", "W/S" },
 		{ "stall speed", "stall", "stall" },
 	};
@@ -699,8 +710,9 @@ static void draw_figures(struct designer *g, int top, int bottom)
 {
 	struct summary_row rows[SUMMARY_ROWS_MAX];
 	char why[256];
-	int n = summary_rows_of(g->copy, NULL, g->surface ? SUMMARY_SURFACE :
-	    SUMMARY_BODY, rows, why, sizeof why);
+	int n = summary_rows_of(g->copy, NULL, !g->surface ? SUMMARY_BODY :
+	    flap_row(&g->rows[g->sel]) ? SUMMARY_SURFACE_FLAPS : SUMMARY_SURFACE,
+	    rows, why, sizeof why);
 
 	if (n == 0) {
 		/* Why there are none: it may name a part. */

@@ -11,13 +11,15 @@
 bin=$1
 . "$(dirname "$0")/../tui_lib.sh"
 
-# Each part of the open design in its designer, from the first down.
+# Each part of the open design in its designer, from the first down, its
+# rows walked to the last (a flap's rows show the flaps-down figures).
 designers() {
 	keys_times "$2" Up
 	_i=0
 	while [ "$_i" -lt "$2" ]; do
 		keys w
 		wait_for "$1: a designer, part $((_i + 1))" "designer: " || return
+		keys_times 20 Down
 		keys Escape
 		wait_for "$1: back in the hangar" "Remove Before Takeoff - hangar"
 		keys Down

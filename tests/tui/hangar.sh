@@ -125,7 +125,13 @@ wait_for "and the figures it moves, stall onset among them" "stall at  *root"
 keys_times 6 Down
 wait_for "Down walks the parameters to the span" "> span .*2.5 m"
 wait_for "what a step of it does to the figure selected" \
-    "a step, +0.1 m: stall speed -0.3 m/s"
+    "step +0.1 m: stall speed -0.3 m/s"
+keys_times 7 Down
+wait_for "a flap's slider shows the flaps-down figures it changes" \
+    "stall flaps *24.8 m/s"
+wait_for "...and what its step does to the figure selected in the hangar" \
+    "step -0.1: stall speed unchanged"
+keys_times 7 Up
 wait_for "each with its limits and meaning" "0.05 to 40 m: root to tip"
 keys Right
 wait_for "Right moves the slider a step" "Set the span of 'wing' to 2.6 m"
