@@ -208,10 +208,10 @@ static void test_zoom_about_the_centre_of_mass(void **state)
 	(void)state;
 	for (int v = 0; v < 2; v++) {
 		render_airplane_camera(g, &trainer, (enum view)v, &marks,
-		    &(struct view_camera){ 1.0, 0.0, 0.0 });
+		    &(struct view_camera){ 1.0, 0.0, 0.0, 0.0, 0.0, 0.0 });
 		assert_true(mark_at(g, 'C', &x1, &y1));
 		render_airplane_camera(g, &trainer, (enum view)v, &marks,
-		    &(struct view_camera){ 4.0, 0.0, 0.0 });
+		    &(struct view_camera){ 4.0, 0.0, 0.0, 0.0, 0.0, 0.0 });
 		assert_true(mark_at(g, 'C', &x4, &y4));
 		assert_true(abs(x4 - x1) <= 1 && abs(y4 - y1) <= 1);
 	}
@@ -225,6 +225,44 @@ static void test_zoom_about_the_centre_of_mass(void **state)
  * the x axis's name is left out rather than drawn over them: a flight's
  * path at 4.9e-5 m and 10,590 m once read "4.883e-05***" and
  * "1.059e+distance (m).423e+04". */
+/* A fixed camera keeps its scale: a wing made longer draws longer, where
+ * a camera that fits it would draw it the same; and the camera says when
+ * the part has left its box. */
+static void test_a_fixed_scale_shows_a_change(void **state)
+{
+	struct airplane_def a = trainer, longer;
+	struct view_camera cam;
+	struct grid *g = grid_create(30, 9);
+	char row[64];
+	int w0 = 0, w1 = 0;
+
+	(void)state;
+	view_fit_camera(&a, VIEW_TOP, 30, 9, 0.66, &cam);
+	assert_true(view_camera_holds(&a, VIEW_TOP, 30, 9, &cam));
+	longer = a;
+	for (int s = 0; s < longer.n_surfaces; s++)
+		for (int side = 0; side < 2; side++)
+			for (int k = 0; k < longer.surfaces[s].n_panels[side]; k++)
+				longer.surfaces[s].panels[side][k].span_m *= 1.3;
+	for (int pass = 0; pass < 2; pass++) {
+		render_airplane_camera(g, pass ? &longer : &a, VIEW_TOP, NULL, &cam);
+		for (int y = 0; y < g->h - 1; y++) {
+			const char *r = grid_row(g, y, row);
+			int first = (int)strspn(r, " "), last = (int)strlen(r);
+			while (last > first && r[last - 1] == ' ')
+				last--;
+			*(pass ? &w1 : &w0) = fmax(*(pass ? &w1 : &w0), last - first);
+		}
+	}
+	assert_true(w1 > w0);
+	for (int s = 0; s < longer.n_surfaces; s++)
+		for (int side = 0; side < 2; side++)
+			for (int k = 0; k < longer.surfaces[s].n_panels[side]; k++)
+				longer.surfaces[s].panels[side][k].span_m *= 3.0;
+	assert_false(view_camera_holds(&longer, VIEW_TOP, 30, 9, &cam));
+	grid_free(g);
+}
+
 static void test_axis_numbers_fit(void **state)
 {
 	static struct plot p;
@@ -266,7 +304,7 @@ static void test_the_scale_bar_stays_whole(void **state)
 	(void)state;
 	for (int k = 0; k < 3 * 9 * 9; k++) {
 		const struct view_camera close = { 6.0, -0.4 + 0.1 * (k / 3 % 9),
-			-0.4 + 0.1 * (k / 27) };
+			-0.4 + 0.1 * (k / 27), 0.0, 0.0, 0.0 };
 		render_airplane_camera(g, &trainer, (enum view)(k % 3), &marks,
 		    &close);
 		grid_row(g, g->h - 1, row);
@@ -351,6 +389,7 @@ int main(void)
 		cmocka_unit_test(test_c_and_n_in_one_cell),
 		cmocka_unit_test(test_the_scale_bar_stays_whole),
 		cmocka_unit_test(test_axis_numbers_fit),
+		cmocka_unit_test(test_a_fixed_scale_shows_a_change),
 		cmocka_unit_test(test_zoom_about_the_centre_of_mass),
 		cmocka_unit_test(test_section),
 		cmocka_unit_test(test_plot_and_bars),

@@ -266,6 +266,11 @@ static void draw_scene(struct grid *g, const struct scene *sc, struct frame *f,
 	f->rows = g->h - 2;
 	f->s = zoom * fmin((g->w - 1) / width, (f->rows - 1) * CELL_ASPECT /
 	    height);
+	if (cam->fixed_m_per_col > 0.0) {
+		f->s = 1.0 / cam->fixed_m_per_col;
+		ch = cam->fixed_h;
+		cv = cam->fixed_v;
+	}
 	/* The camera's point in the middle across and down. */
 	f->h0 = ch - (g->w - 1) / f->s / 2.0;
 	f->v0 = cv + (f->rows - 1) * CELL_ASPECT / f->s / 2.0;
@@ -360,9 +365,60 @@ static void draw_scale(struct grid *g, const struct frame *f)
 void render_airplane(struct grid *g, const struct airplane_def *a,
     enum view v, const struct view_marks *marks)
 {
-	static const struct view_camera whole = { 1.0, 0.0, 0.0 };
+	static const struct view_camera whole = { 1.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
 
 	render_airplane_camera(g, a, v, marks, &whole);
+}
+
+/* The lines of a's view v, and their extent, into sc. */
+static void build_scene(const struct airplane_def *a, enum view v,
+    struct scene *sc)
+{
+	memset(sc, 0, sizeof *sc);
+	sc->h_min = sc->v_min = INFINITY;
+	sc->h_max = sc->v_max = -INFINITY;
+	for (int i = 0; i < a->n_bodies; i++)
+		add_body(sc, v, &a->bodies[i]);
+	for (int i = 0; i < a->n_surfaces; i++)
+		add_surface(sc, v, &a->surfaces[i]);
+	for (int i = 0; i < a->n_engines; i++)
+		add_engine(sc, v, &a->engines[i]);
+}
+
+void view_fit_camera(const struct airplane_def *a, enum view v, int cols,
+    int rows, double share, struct view_camera *cam)
+{
+	static struct scene sc;
+	double width, height, room_v = (rows - 3) * CELL_ASPECT;
+
+	build_scene(a, v, &sc);
+	*cam = (struct view_camera){ 1.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+	if (sc.n == 0 || cols < 2 || rows < 4)
+		return;
+	width = fmax(sc.h_max - sc.h_min, 1e-3);
+	height = fmax(sc.v_max - sc.v_min, 1e-3);
+	cam->fixed_m_per_col = fmax(width / ((cols - 1) * share), height /
+	    (room_v * share));
+	cam->fixed_h = 0.5 * (sc.h_min + sc.h_max);
+	cam->fixed_v = 0.5 * (sc.v_min + sc.v_max);
+}
+
+bool view_camera_holds(const struct airplane_def *a, enum view v, int cols,
+    int rows, const struct view_camera *cam)
+{
+	static struct scene sc;
+	double half_w, half_h;
+
+	if (cam->fixed_m_per_col <= 0.0)
+		return false;
+	build_scene(a, v, &sc);
+	if (sc.n == 0)
+		return true;
+	half_w = 0.5 * (cols - 1) * cam->fixed_m_per_col;
+	half_h = 0.5 * (rows - 3) * CELL_ASPECT * cam->fixed_m_per_col;
+	return sc.h_min >= cam->fixed_h - half_w &&
+	    sc.h_max <= cam->fixed_h + half_w &&
+	    sc.v_min >= cam->fixed_v - half_h && sc.v_max <= cam->fixed_v + half_h;
 }
 
 void render_airplane_camera(struct grid *g, const struct airplane_def *a,
@@ -371,16 +427,8 @@ void render_airplane_camera(struct grid *g, const struct airplane_def *a,
 	static struct scene sc;
 	struct frame f;
 
-	memset(&sc, 0, sizeof sc);
-	sc.h_min = sc.v_min = INFINITY;
-	sc.h_max = sc.v_max = -INFINITY;
 	grid_clear(g);
-	for (int i = 0; i < a->n_bodies; i++)
-		add_body(&sc, v, &a->bodies[i]);
-	for (int i = 0; i < a->n_surfaces; i++)
-		add_surface(&sc, v, &a->surfaces[i]);
-	for (int i = 0; i < a->n_engines; i++)
-		add_engine(&sc, v, &a->engines[i]);
+	build_scene(a, v, &sc);
 	if (sc.n == 0 || g->h < 4) {
 		grid_text(g, 0, 0, "(nothing to draw)");
 		return;

@@ -19,6 +19,7 @@
 #include "grid.h"
 
 enum view { VIEW_TOP, VIEW_SIDE, VIEW_FRONT };
+#define VIEW_COUNT 3
 
 /* Points to mark, in design axes (m). */
 struct view_marks {
@@ -55,7 +56,21 @@ void render_airplane(struct grid *g, const struct airplane_def *a,
 struct view_camera {
 	double zoom;
 	double pan_h, pan_v;
+	/* A scale of its own (metres a column, 0: fit the airplane), the
+	 * drawing's middle then at (fixed_h, fixed_v) metres across and up:
+	 * a designer's views, so a change is seen as a change. */
+	double fixed_m_per_col, fixed_h, fixed_v;
 };
+
+/* A fixed camera for a's view v in a grid of cols x rows: the drawing as
+ * it is now takes share (0..1) of the room, centred. */
+void view_fit_camera(const struct airplane_def *a, enum view v, int cols,
+    int rows, double share, struct view_camera *cam);
+
+/* Whether the whole drawing of a through fixed camera cam stays inside a
+ * grid of cols x rows. */
+bool view_camera_holds(const struct airplane_def *a, enum view v, int cols,
+    int rows, const struct view_camera *cam);
 
 /* render_airplane() seen through a camera. */
 void render_airplane_camera(struct grid *g, const struct airplane_def *a,

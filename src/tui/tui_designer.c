@@ -59,6 +59,10 @@ struct designer {
 	struct row rows[ROWS_MAX];
 	int n_rows, sel;
 	int panel, n_panels;          /* panel == n_panels: all of them */
+	/* Each view's scale, set to fit the part when the designer opens and
+	 * again only when the part would leave its box: a change is seen. */
+	struct view_camera cams[VIEW_COUNT];
+	int cam_cols[VIEW_COUNT], cam_rows[VIEW_COUNT];
 	/* The last command of each parameter (and panel), in the order they
 	 * were first changed: what Enter runs on the real design. */
 	struct {
@@ -614,9 +618,16 @@ static void draw_part_view(struct designer *g, WINDOW *w, int y0, int x0,
 		return;
 	}
 	design_airplane_keep_part(&a, &map, design_find_part(d, g->id));
+	/* Room for the part to grow by half before the scale moves. */
+	if (g->cam_cols[v] != cols || g->cam_rows[v] != rows ||
+	    !view_camera_holds(&a, v, cols, rows, &g->cams[v])) {
+		view_fit_camera(&a, v, cols, rows, 0.66, &g->cams[v]);
+		g->cam_cols[v] = cols;
+		g->cam_rows[v] = rows;
+	}
 	grid = grid_create(cols, rows);
 	row = malloc(row_size);
-	render_airplane(grid, &a, v, NULL);
+	render_airplane_camera(grid, &a, v, NULL, &g->cams[v]);
 	for (int y = 0; y < rows && row != NULL; y++) {
 		if (session_draw_utf8(g->t->s))
 			grid_row_utf8(grid, y, row, row_size);
