@@ -21,6 +21,7 @@
 #include "../physics/perf.h"
 #include "../render/plot.h"
 #include "flightrun.h"
+#include "plots.h"
 #include "commands.h"
 #include "report.h"
 
@@ -209,6 +210,31 @@ static void peak_mark(struct plot *p)
 	m->y[0] = r->y[top];
 	m->n = 1;
 	p->n_series++;
+}
+
+bool plots_spanload(struct session *s, const struct design *d,
+    struct plot *p, char *why, size_t size)
+{
+	static struct plot_input in;
+
+	memset(p, 0, sizeof *p);
+	p->x_mark = NAN;
+	in.d = *d;
+	if (!design_to_airplane(&in.d, &in.a, &in.map, why, size))
+		return false;
+	if ((in.t = session_clmax(s, NULL)) == NULL) {
+		snprintf(why, size, "the section table is missing");
+		return false;
+	}
+	cmd_conditions_airplane(s, &in.d, &in.a);
+	cmd_conditions_for(s, &in.d, &in.c);
+	if (perf_figures(&in.a, in.t, &in.c, &in.f) != PHYS_OK ||
+	    !in.f.trimmable || aero_build(&in.a, in.t, &in.m) != PHYS_OK) {
+		snprintf(why, size, "it cannot be trimmed to fly");
+		return false;
+	}
+	spanload(&in, p);
+	return p->n_series > 0;
 }
 
 static void lift(struct plot_input *in, struct plot *p)

@@ -85,6 +85,9 @@ static const struct key_binding bindings[] = {
 	  "the panel toward the root", NULL },
 	{ AREA_DESIGNER, "PgDn", ACT_NEXT_PANEL, NULL,
 	  "the panel toward the tip, then all panels at once", "panel" },
+	{ AREA_DESIGNER, "L", ACT_SPANLOAD, NULL, "the wing's spanload (c_l "
+	  "along the span against each section's c_l,max) in the section's "
+	  "place, or back", NULL },
 	{ AREA_DESIGNER, "e", ACT_TYPE, NULL,
 	  "type the value (a digit, '-' or '.' starts typing too)", "type" },
 	{ AREA_DESIGNER, "Enter", ACT_APPLY, NULL,

@@ -56,6 +56,7 @@ enum key_action {
 	ACT_APPLY,        /* keep the designer's changes, as commands */
 	ACT_BIG,          /* the selected figure in big digits, or not */
 	ACT_COMPARE,      /* each figure beside the saved file's, or not */
+	ACT_SPANLOAD,     /* a wing's spanload in its section's place, or not */
 	ACT_FLY,          /* the tag, then the flight display */
 	ACT_PULL,         /* pull the tag a notch */
 	ACT_END,          /* end the flight display: the debrief */

@@ -540,6 +540,7 @@ static void do_binding(struct tui *t, const struct key_binding *b)
 	case ACT_NEXT_PANEL:
 	case ACT_TYPE:
 	case ACT_APPLY:
+	case ACT_SPANLOAD:
 		break;       /* the screens' over the hangar */
 	}
 	t->dirty = true;

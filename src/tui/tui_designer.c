@@ -26,6 +26,8 @@
 #include "../game/report.h"
 #include "../game/sensitivity.h"
 #include "../game/summary.h"
+#include "../game/plots.h"
+#include "../render/plot.h"
 #include "../mission/mission.h"
 #include "../model/design.h"
 #include "../physics/airfoil.h"
@@ -59,6 +61,7 @@ struct designer {
 	struct row rows[ROWS_MAX];
 	int n_rows, sel;
 	int panel, n_panels;          /* panel == n_panels: all of them */
+	bool spanload;                /* the spanload in the section's place */
 	/* Each view's scale, set to fit the part when the designer opens and
 	 * again only when the part would leave its box: a change is seen. */
 	struct view_camera cams[VIEW_COUNT];
@@ -639,6 +642,33 @@ static void draw_part_view(struct designer *g, WINDOW *w, int y0, int x0,
 	grid_free(grid);
 }
 
+/* The whole airplane's wing spanload, live, as `plot spanload` draws it
+ * (with the copy's changes): where the stall starts is where the o's
+ * reach the dashes. */
+static void draw_spanload(struct designer *g, WINDOW *w, int y0, int x0,
+    int rows, int cols)
+{
+	static struct plot p;
+	const struct design *d = session_design(g->copy);
+	struct grid *grid;
+	char why[256], *row;
+
+	/* The plot's own legend is wider than the column: its marks said in
+	 * the title instead. */
+	tui_cell(g->t, w, y0, x0, cols, "c_l: *cruise ostall -max (L)");
+	if (d == NULL || !plots_spanload(g->t->s, d, &p, why, sizeof why)) {
+		tui_cell(g->t, w, y0 + 1, x0, cols, d == NULL ? "no design" : why);
+		return;
+	}
+	grid = grid_create(cols, rows);
+	row = malloc((size_t)cols + 1);
+	render_plot(grid, &p);
+	for (int y = 0; y < rows - 1 && row != NULL; y++)
+		mvwaddnstr(w, y0 + 1 + y, x0, grid_row(grid, y, row), cols);
+	free(row);
+	grid_free(grid);
+}
+
 static void draw_section(struct designer *g, WINDOW *w, int y0, int x0,
     int rows, int cols)
 {
@@ -775,10 +805,16 @@ static void draw(struct designer *g)
 		int top_rows = (h - 4) / 2 - 1, front_rows = (h - 4) / 4;
 		draw_part_view(g, g->win, 1, LEFT_W + 2, top_rows - 1, right - 2,
 		    VIEW_TOP, "from above");
-		draw_part_view(g, g->win, 1 + top_rows, LEFT_W + 2, front_rows - 1,
-		    right - 2, VIEW_FRONT, "from ahead");
-		draw_section(g, g->win, 1 + top_rows + front_rows, LEFT_W + 2,
-		    h - 5 - top_rows - front_rows - 1, right - 2);
+		if (g->spanload) {
+			/* The spanload takes the view from ahead's rows too. */
+			draw_spanload(g, g->win, 1 + top_rows, LEFT_W + 2,
+			    h - 5 - top_rows - 1, right - 2);
+		} else {
+			draw_part_view(g, g->win, 1 + top_rows, LEFT_W + 2,
+			    front_rows - 1, right - 2, VIEW_FRONT, "from ahead");
+			draw_section(g, g->win, 1 + top_rows + front_rows, LEFT_W + 2,
+			    h - 5 - top_rows - front_rows - 1, right - 2);
+		}
 	} else {
 		draw_part_view(g, g->win, 1, LEFT_W + 2, h - 7, right - 2,
 		    VIEW_SIDE, "from the side");
@@ -1039,6 +1075,9 @@ void designer_screen(struct tui *t, const char *id)
 			break;
 		case ACT_TYPE:
 			start_typing(&g, "");
+			break;
+		case ACT_SPANLOAD:
+			g.spanload = g.surface && !g.spanload;
 			break;
 		case ACT_APPLY:
 			apply(&g);

@@ -131,6 +131,12 @@ wait_for "a flap's slider shows the flaps-down figures it changes" \
     "stall flaps *24.8 m/s"
 wait_for "...and what its step does to the figure selected in the hangar" \
     "step -0.1: stall speed unchanged"
+keys L
+wait_for "L draws the wing's spanload live in the section's place" \
+    "c_l: \*cruise ostall -max (L)"
+wait_for "...its c_l,max line and the stall's o's" "oooo"
+keys L
+wait_for "L again: the section" "section NACA 2412"
 keys_times 7 Up
 wait_for "each with its limits and meaning" "0.05 to 40 m: root to tip"
 keys Right
