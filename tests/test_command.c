@@ -1436,8 +1436,8 @@ static int count_char(const char *text, char c)
 	return n;
 }
 
-/* A part added is drawn where it sits: baggage is a '+' of its own, and
- * the key says what a '+' is. */
+/* A part added is drawn where it sits: baggage is an '@' of its own, and
+ * the key says what an '@' is. */
 static void test_added_loads_are_drawn(void **state)
 {
 	struct session *s = *state;
@@ -1445,12 +1445,12 @@ static void test_added_loads_are_drawn(void **state)
 
 	assert_int_equal(run(s, "open trainer"), CMD_OK);
 	assert_int_equal(run(s, "view top"), CMD_OK);
-	before = count_char(out.text, '+');
-	expect_output("+ a load: crew, payload, fuel, battery");
+	before = count_char(out.text, '@');
+	expect_output("@ a load: crew, payload, fuel, battery");
 	assert_int_equal(run(s, "add payload-baggage"), CMD_OK);
 	assert_int_equal(run(s, "move payload 4.6 0 0.9"), CMD_OK);
 	assert_int_equal(run(s, "view top"), CMD_OK);
-	assert_int_equal(count_char(out.text, '+'), before + 1);
+	assert_int_equal(count_char(out.text, '@'), before + 1);
 }
 
 /* The mass and the flaps are conditions too: set once, every answer is

@@ -113,7 +113,7 @@ static void view_key(const struct grid *g, char *buf, size_t size)
 	static const struct { char mark; const char *words; } marks[] = {
 		{ 'C', "C centre of mass" }, { 'N', "N neutral point" },
 		{ 'T', "T centre of thrust" }, { '*', "* propeller" },
-		{ '=', "= flaps" }, { '+', "+ a load: crew, payload, fuel, battery" },
+		{ '=', "= flaps" }, { '@', "@ a load: crew, payload, fuel, battery" },
 	};
 	char row[VIEW_W + 1];
 	size_t n = 0;

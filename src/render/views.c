@@ -292,7 +292,7 @@ static void draw_mark(struct grid *g, const struct frame *f, enum view v,
 	grid_put(g, x, y, ch);
 }
 
-/* The loads where they sit, each a '+': crew, payload and equipment (not
+/* The loads where they sit, each an '@': crew, payload and equipment (not
  * the gear, which is drawn by its wheels' place in the figures, not here),
  * tanks, batteries. Marks drawn after them stay on top. */
 static void draw_loads(struct grid *g, const struct frame *f, enum view v,
@@ -304,17 +304,17 @@ static void draw_loads(struct grid *g, const struct frame *f, enum view v,
 		if (m->mass_kg <= 0.0 || (a->gear.present && m->x_m == a->gear.x_m &&
 		    m->y_m == a->gear.y_m && m->z_m == a->gear.z_m))
 			continue;
-		draw_mark(g, f, v, p, '+');
+		draw_mark(g, f, v, p, '@');
 	}
 	for (int i = 0; i < a->n_tanks; i++) {
 		const double p[3] = { a->tanks[i].x_m, a->tanks[i].y_m,
 			a->tanks[i].z_m };
-		draw_mark(g, f, v, p, '+');
+		draw_mark(g, f, v, p, '@');
 	}
 	for (int i = 0; i < a->n_batteries; i++) {
 		const double p[3] = { a->batteries[i].x_m, a->batteries[i].y_m,
 			a->batteries[i].z_m };
-		draw_mark(g, f, v, p, '+');
+		draw_mark(g, f, v, p, '@');
 	}
 }
 
