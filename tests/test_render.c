@@ -208,10 +208,10 @@ static void test_zoom_about_the_centre_of_mass(void **state)
 	(void)state;
 	for (int v = 0; v < 2; v++) {
 		render_airplane_camera(g, &trainer, (enum view)v, &marks,
-		    &(struct view_camera){ 1.0, 0.0, 0.0, 0.0, 0.0, 0.0 });
+		    &(struct view_camera){ 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 });
 		assert_true(mark_at(g, 'C', &x1, &y1));
 		render_airplane_camera(g, &trainer, (enum view)v, &marks,
-		    &(struct view_camera){ 4.0, 0.0, 0.0, 0.0, 0.0, 0.0 });
+		    &(struct view_camera){ 4.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 });
 		assert_true(mark_at(g, 'C', &x4, &y4));
 		assert_true(abs(x4 - x1) <= 1 && abs(y4 - y1) <= 1);
 	}
@@ -237,7 +237,7 @@ static void test_a_fixed_scale_shows_a_change(void **state)
 	int w0 = 0, w1 = 0;
 
 	(void)state;
-	view_fit_camera(&a, VIEW_TOP, 30, 9, 0.66, &cam);
+	view_fit_camera(&a, VIEW_TOP, 30, 9, 0.66, 0.0, &cam);
 	assert_true(view_camera_holds(&a, VIEW_TOP, 30, 9, &cam));
 	longer = a;
 	for (int s = 0; s < longer.n_surfaces; s++)
@@ -260,6 +260,24 @@ static void test_a_fixed_scale_shows_a_change(void **state)
 			for (int k = 0; k < longer.surfaces[s].n_panels[side]; k++)
 				longer.surfaces[s].panels[side][k].span_m *= 3.0;
 	assert_false(view_camera_holds(&longer, VIEW_TOP, 30, 9, &cam));
+	grid_free(g);
+}
+
+/* Half blocks: two rows of the grid to a row drawn, each half of a cell
+ * that holds anything filled. */
+static void test_half_blocks(void **state)
+{
+	struct grid *g = grid_create(4, 4);
+	char row[64];
+
+	(void)state;
+	grid_put(g, 0, 0, '-');
+	grid_put(g, 1, 1, '|');
+	grid_put(g, 2, 0, '*');
+	grid_put(g, 2, 1, '*');
+	assert_string_equal(render_half_blocks(g, 0, row, sizeof row),
+	    "\u2580\u2584\u2588");
+	assert_string_equal(render_half_blocks(g, 1, row, sizeof row), "");
 	grid_free(g);
 }
 
@@ -304,7 +322,7 @@ static void test_the_scale_bar_stays_whole(void **state)
 	(void)state;
 	for (int k = 0; k < 3 * 9 * 9; k++) {
 		const struct view_camera close = { 6.0, -0.4 + 0.1 * (k / 3 % 9),
-			-0.4 + 0.1 * (k / 27), 0.0, 0.0, 0.0 };
+			-0.4 + 0.1 * (k / 27), 0.0, 0.0, 0.0, 0.0 };
 		render_airplane_camera(g, &trainer, (enum view)(k % 3), &marks,
 		    &close);
 		grid_row(g, g->h - 1, row);
@@ -389,6 +407,7 @@ int main(void)
 		cmocka_unit_test(test_c_and_n_in_one_cell),
 		cmocka_unit_test(test_the_scale_bar_stays_whole),
 		cmocka_unit_test(test_axis_numbers_fit),
+		cmocka_unit_test(test_half_blocks),
 		cmocka_unit_test(test_a_fixed_scale_shows_a_change),
 		cmocka_unit_test(test_zoom_about_the_centre_of_mass),
 		cmocka_unit_test(test_section),

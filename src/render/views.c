@@ -223,6 +223,7 @@ static void add_engine(struct scene *sc, enum view v, const struct engine_def *e
 /* --- Drawing ------------------------------------------------------------- */
 
 struct frame {
+	double aspect;          /* a cell's height over its width */
 	double s;               /* columns per metre */
 	double h0, v0;          /* the point at the grid's top left */
 	int rows;               /* rows for the drawing (the last is the scale) */
@@ -231,7 +232,7 @@ struct frame {
 static void to_cell(const struct frame *f, struct pt p, int *x, int *y)
 {
 	*x = (int)lround((p.h - f->h0) * f->s);
-	*y = (int)lround((f->v0 - p.v) * f->s / CELL_ASPECT);
+	*y = (int)lround((f->v0 - p.v) * f->s / f->aspect);
 }
 
 static char slope_char(int dx, int dy)
@@ -264,7 +265,8 @@ static void draw_scene(struct grid *g, const struct scene *sc, struct frame *f,
 	cv = mv + cam->pan_v * height;
 
 	f->rows = g->h - 2;
-	f->s = zoom * fmin((g->w - 1) / width, (f->rows - 1) * CELL_ASPECT /
+	f->aspect = cam->cell_aspect > 0.0 ? cam->cell_aspect : CELL_ASPECT;
+	f->s = zoom * fmin((g->w - 1) / width, (f->rows - 1) * f->aspect /
 	    height);
 	if (cam->fixed_m_per_col > 0.0) {
 		f->s = 1.0 / cam->fixed_m_per_col;
@@ -273,7 +275,7 @@ static void draw_scene(struct grid *g, const struct scene *sc, struct frame *f,
 	}
 	/* The camera's point in the middle across and down. */
 	f->h0 = ch - (g->w - 1) / f->s / 2.0;
-	f->v0 = cv + (f->rows - 1) * CELL_ASPECT / f->s / 2.0;
+	f->v0 = cv + (f->rows - 1) * f->aspect / f->s / 2.0;
 	for (int i = 0; i < sc->n; i++) {
 		int x0, y0, x1, y1;
 		to_cell(f, sc->a[i], &x0, &y0);
@@ -365,7 +367,8 @@ static void draw_scale(struct grid *g, const struct frame *f)
 void render_airplane(struct grid *g, const struct airplane_def *a,
     enum view v, const struct view_marks *marks)
 {
-	static const struct view_camera whole = { 1.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+	static const struct view_camera whole = { 1.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+		0.0 };
 
 	render_airplane_camera(g, a, v, marks, &whole);
 }
@@ -386,13 +389,14 @@ static void build_scene(const struct airplane_def *a, enum view v,
 }
 
 void view_fit_camera(const struct airplane_def *a, enum view v, int cols,
-    int rows, double share, struct view_camera *cam)
+    int rows, double share, double cell_aspect, struct view_camera *cam)
 {
 	static struct scene sc;
-	double width, height, room_v = (rows - 3) * CELL_ASPECT;
+	double aspect = cell_aspect > 0.0 ? cell_aspect : CELL_ASPECT;
+	double width, height, room_v = (rows - 3) * aspect;
 
 	build_scene(a, v, &sc);
-	*cam = (struct view_camera){ 1.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+	*cam = (struct view_camera){ 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, aspect };
 	if (sc.n == 0 || cols < 2 || rows < 4)
 		return;
 	width = fmax(sc.h_max - sc.h_min, 1e-3);
@@ -415,7 +419,8 @@ bool view_camera_holds(const struct airplane_def *a, enum view v, int cols,
 	if (sc.n == 0)
 		return true;
 	half_w = 0.5 * (cols - 1) * cam->fixed_m_per_col;
-	half_h = 0.5 * (rows - 3) * CELL_ASPECT * cam->fixed_m_per_col;
+	half_h = 0.5 * (rows - 3) * (cam->cell_aspect > 0.0 ? cam->cell_aspect :
+	    CELL_ASPECT) * cam->fixed_m_per_col;
 	return sc.h_min >= cam->fixed_h - half_w &&
 	    sc.h_max <= cam->fixed_h + half_w &&
 	    sc.v_min >= cam->fixed_v - half_h && sc.v_max <= cam->fixed_v + half_h;
@@ -451,6 +456,29 @@ void render_airplane_camera(struct grid *g, const struct airplane_def *a,
 			draw_mark(g, &f, v, marks->cg_m, 'C');
 	}
 	draw_scale(g, &f);
+}
+
+const char *render_half_blocks(const struct grid *g, int y, char *buf,
+    size_t size)
+{
+	/* Nothing, the upper half, the lower half, both. */
+	static const char *const blocks[4] = { " ", "\u2580", "\u2584",
+		"\u2588" };
+	size_t n = 0;
+
+	for (int x = 0; x < g->w; x++) {
+		int k = (grid_get(g, x, 2 * y) != ' ') | (grid_get(g, x,
+		    2 * y + 1) != ' ') << 1;
+		size_t len = strlen(blocks[k]);
+		if (n + len + 1 > size)
+			break;
+		memcpy(buf + n, blocks[k], len);
+		n += len;
+	}
+	while (n > 0 && buf[n - 1] == ' ')
+		n--;
+	buf[n] = '\0';
+	return buf;
 }
 
 /* --- Describing ---------------------------------------------------------- */

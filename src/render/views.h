@@ -60,12 +60,15 @@ struct view_camera {
 	 * drawing's middle then at (fixed_h, fixed_v) metres across and up:
 	 * a designer's views, so a change is seen as a change. */
 	double fixed_m_per_col, fixed_h, fixed_v;
+	/* How much taller a cell is than wide (0: 2, a character's); 1 for
+	 * a grid of half-cells that render_half_blocks() joins in pairs. */
+	double cell_aspect;
 };
 
 /* A fixed camera for a's view v in a grid of cols x rows: the drawing as
  * it is now takes share (0..1) of the room, centred. */
 void view_fit_camera(const struct airplane_def *a, enum view v, int cols,
-    int rows, double share, struct view_camera *cam);
+    int rows, double share, double cell_aspect, struct view_camera *cam);
 
 /* Whether the whole drawing of a through fixed camera cam stays inside a
  * grid of cols x rows. */
@@ -75,6 +78,13 @@ bool view_camera_holds(const struct airplane_def *a, enum view v, int cols,
 /* render_airplane() seen through a camera. */
 void render_airplane_camera(struct grid *g, const struct airplane_def *a,
     enum view v, const struct view_marks *marks, const struct view_camera *cam);
+
+/* Row y of the drawing in g as UTF-8 half blocks, two of g's rows to a
+ * row (y from 0 to (g->h - 2) / 2 - 1: its drawing, not its scale line):
+ * each half of a cell that holds anything is filled. buf holds 3 w + 1
+ * bytes. */
+const char *render_half_blocks(const struct grid *g, int y, char *buf,
+    size_t size);
 
 /* The same in sentences, into buf (NUL-terminated, cut at size). */
 void describe_airplane(const struct airplane_def *a, enum view v,

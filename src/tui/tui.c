@@ -499,7 +499,7 @@ static void do_binding(struct tui *t, const struct key_binding *b)
 			t->cam.zoom /= 2.0;
 		break;
 	case ACT_ZOOM_RESET:
-		t->cam = (struct view_camera){ 1.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+		t->cam = (struct view_camera){ 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
 		break;
 	case ACT_NEXT_VIEW:
 		t->view = t->view == VIEW_TOP ? VIEW_SIDE : t->view == VIEW_SIDE ?

@@ -621,18 +621,27 @@ static void draw_part_view(struct designer *g, WINDOW *w, int y0, int x0,
 		return;
 	}
 	design_airplane_keep_part(&a, &map, design_find_part(d, g->id));
+	/* With UTF-8 drawing, half blocks: a grid of twice the rows, each
+	 * half a cell high, joined in pairs; its scale line stays text. */
+	bool half = session_draw_utf8(g->t->s) && !session_speech(g->t->s);
+	int grid_rows = half ? 2 * rows : rows;
 	/* Room for the part to grow by half before the scale moves. */
-	if (g->cam_cols[v] != cols || g->cam_rows[v] != rows ||
-	    !view_camera_holds(&a, v, cols, rows, &g->cams[v])) {
-		view_fit_camera(&a, v, cols, rows, 0.66, &g->cams[v]);
+	if (g->cam_cols[v] != cols || g->cam_rows[v] != grid_rows ||
+	    !view_camera_holds(&a, v, cols, grid_rows, &g->cams[v])) {
+		view_fit_camera(&a, v, cols, grid_rows, 0.66, half ? 1.0 : 0.0,
+		    &g->cams[v]);
 		g->cam_cols[v] = cols;
-		g->cam_rows[v] = rows;
+		g->cam_rows[v] = grid_rows;
 	}
-	grid = grid_create(cols, rows);
+	grid = grid_create(cols, grid_rows);
 	row = malloc(row_size);
 	render_airplane_camera(grid, &a, v, NULL, &g->cams[v]);
 	for (int y = 0; y < rows && row != NULL; y++) {
-		if (session_draw_utf8(g->t->s))
+		if (half && y < rows - 1)
+			render_half_blocks(grid, y, row, row_size);
+		else if (half)
+			grid_row(grid, grid_rows - 1, row);      /* the scale */
+		else if (session_draw_utf8(g->t->s))
 			grid_row_utf8(grid, y, row, row_size);
 		else
 			grid_row(grid, y, row);

@@ -355,6 +355,17 @@ keys_times 6 Down
 wait_for "the span's range, the mission's first" "the mission: 1 to 5; 0.05 to 40 m"
 stop_server
 
+# --- Half blocks -----------------------------------------------------------
+# With drawing utf8 a designer draws its views in half blocks; ASCII else.
+start
+wait_for "the hangar for half blocks" "Parts"
+keys ':' 'drawing utf8' Enter
+keys ':' 'open trainer' Enter
+wait_for "the trainer open" "hangar - Trainer"
+keys Down w
+wait_for "with drawing utf8 the designer's views are half blocks" "▄▄▄▄▄"
+stop_server
+
 # --- Faces -----------------------------------------------------------------
 start --ascii
 wait_for "--ascii draws the boxes in ASCII" "^+> Parts ---"
