@@ -247,13 +247,15 @@ enum cmd_status cmd_export(struct session *s, const struct cmd_call *c)
 	}
 	ref = (struct export_reference){ f.wing_area_m2, f.mac_m, f.span_m,
 		{ f.cg_m[0], f.cg_m[1], f.cg_m[2] }, f.drag.parasite };
-	if (!export_base(s, c, d, base, sizeof base))
-		return CMD_ERROR;
+	/* Before any folder is made: a session that writes nothing makes
+	 * none either. */
 	if (session_read_only(s)) {
 		session_errorf(s, "this session writes no files (nothing was "
 		    "exported)");
 		return CMD_ERROR;
 	}
+	if (!export_base(s, c, d, base, sizeof base))
+		return CMD_ERROR;
 	snprintf(title, sizeof title, avl ? "%s, written for AVL (open it with "
 	    "'avl FILE.avl', then 'mass FILE.mass'):" : "%s, written for XFLR5 "
 	    "(open the sections, then the plane: File, Import, plane from XML):",
