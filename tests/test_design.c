@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "../src/model/design_diff.h"
 #include "../src/model/design_file.h"
 #include "../src/model/fileio.h"
 #include "../src/model/userdir.h"
@@ -842,6 +843,56 @@ static void test_version_3_fixed_pitch_propeller(void **state)
 	    "one is fixed-pitch");
 }
 
+struct diffs {
+	int n;
+	struct design_diff d[16];
+	char part[16][DESIGN_ID_SIZE], key[16][40];
+};
+
+static void collect(void *user, const struct design_diff *diff)
+{
+	struct diffs *all = user;
+
+	if (all->n < 16) {
+		all->d[all->n] = *diff;
+		snprintf(all->part[all->n], DESIGN_ID_SIZE, "%s", diff->part);
+		snprintf(all->key[all->n], 40, "%s", diff->key);
+		all->n++;
+	}
+}
+
+/* What differs, value by value: one left panel of an asymmetric wing is
+ * one entry on its side; a part only one has is named once; the same
+ * design has nothing. */
+static void test_diff_names_each_value(void **state)
+{
+	static struct design a, b;
+	struct diffs all = { 0 };
+	char why[512], path[512];
+	int w;
+
+	(void)state;
+	snprintf(path, sizeof path, "%s/designs/trainer.json", test_data_dir());
+	assert_true(design_load(path, &a, why, sizeof why));
+	b = a;
+	assert_int_equal(design_diff(&a, &b, collect, &all), 0);
+	w = design_find_part(&b, "wing");
+	b.parts[w].asymmetric = true;
+	b.parts[w].panels[SIDE_LEFT][1].twist_deg -= 1.0;
+	assert_int_equal(design_diff(&a, &b, collect, &all), 2);
+	assert_string_equal(all.key[0], "asymmetric");
+	assert_string_equal(all.key[1], "twist_deg");
+	assert_int_equal(all.d[1].side, SIDE_LEFT);
+	assert_int_equal(all.d[1].panel, 2);
+	assert_true(all.d[1].b - all.d[1].a == -1.0);
+	all.n = 0;
+	b = a;
+	b.n_parts--;         /* the last part gone */
+	assert_int_equal(design_diff(&a, &b, collect, &all), 1);
+	assert_int_equal(all.d[0].what, DIFF_PART_ONLY_A);
+	assert_string_equal(all.part[0], a.parts[a.n_parts - 1].id);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -865,6 +916,7 @@ int main(void)
 		cmocka_unit_test(test_missing_file_says_so),
 		cmocka_unit_test(test_version_3_jet_burns_as_it_did),
 		cmocka_unit_test(test_version_3_fixed_pitch_propeller),
+		cmocka_unit_test(test_diff_names_each_value),
 	};
 	return cmocka_run_group_tests_name("design", tests, test_make_dir,
 	    test_remove_dir);
