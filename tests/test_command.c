@@ -14,6 +14,7 @@
 
 #include "../src/game/command.h"
 #include "../src/game/keys.h"
+#include "../src/game/sensitivity.h"
 #include "../src/game/summary.h"
 #include "../src/mission/mission.h"
 #include "../src/mission/require.h"
@@ -1379,6 +1380,28 @@ static void test_sensitivity(void **state)
 	cJSON_Delete(root);
 	assert_int_equal(run(s, "sensitivity no_such_figure"), CMD_ERROR);
 	expect_output("mission figures");
+
+	/* What the designer says under a slider: a flap's span at its top
+	 * steps down, and the flaps-down stall speed rises. */
+	{
+		char words[160];
+		const struct design *d;
+		const struct design_param *q;
+		int wing;
+		assert_int_equal(run(s, "open trainer"), CMD_OK);
+		d = session_design(s);
+		wing = design_find_part(d, "wing");
+		q = design_param_find("flap_span_fraction", PARAM_PANEL, PART_WING,
+		    PROP_PISTON);
+		assert_non_null(q);
+		assert_true(sensitivity_step_words(s, d, wing, 0, q, 0.1,
+		    "stall_speed_flaps_m_s", words, sizeof words));
+		assert_string_equal(words, "step -0.1: stall speed with flaps "
+		    "+0.3 m/s");
+		assert_true(sensitivity_step_words(s, d, wing, 0, q, 0.1,
+		    "stall_speed_m_s", words, sizeof words));
+		assert_string_equal(words, "step -0.1: stall speed unchanged");
+	}
 }
 
 /* All panels as one: the spans scale to the total asked, the angles
