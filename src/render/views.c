@@ -694,6 +694,12 @@ void describe_airplane(const struct airplane_def *a, enum view v,
 
 void render_section(struct grid *g, const struct naca_section *s)
 {
+	render_section_cells(g, s, CELL_ASPECT);
+}
+
+void render_section_cells(struct grid *g, const struct naca_section *s,
+    double cell_aspect)
+{
 	struct airfoil_point pts[121];
 	double scale = (g->w - 1);
 	int mid = g->h / 2, lx = 0, ly = 0;
@@ -702,7 +708,7 @@ void render_section(struct grid *g, const struct naca_section *s)
 	airfoil_coordinates(s, 121, pts);
 	for (int i = 0; i < 121; i++) {
 		int x = (int)lround(pts[i].x * scale);
-		int y = mid - (int)lround(pts[i].y * scale / CELL_ASPECT);
+		int y = mid - (int)lround(pts[i].y * scale / cell_aspect);
 		if (i > 0)
 			grid_line(g, lx, ly, x, y, slope_char(x - lx, y - ly));
 		lx = x;

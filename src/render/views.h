@@ -79,9 +79,9 @@ bool view_camera_holds(const struct airplane_def *a, enum view v, int cols,
 void render_airplane_camera(struct grid *g, const struct airplane_def *a,
     enum view v, const struct view_marks *marks, const struct view_camera *cam);
 
-/* Row y of the drawing in g as UTF-8 half blocks, two of g's rows to a
- * row (y from 0 to (g->h - 2) / 2 - 1: its drawing, not its scale line):
- * each half of a cell that holds anything is filled. buf holds 3 w + 1
+/* Row y of the drawing in g as UTF-8 half blocks, rows 2 y and 2 y + 1
+ * of g joined (a view's scale line, its last row, is drawn as text): each
+ * half of a cell that holds anything is filled. buf holds 3 w + 1
  * bytes. */
 const char *render_half_blocks(const struct grid *g, int y, char *buf,
     size_t size);
@@ -92,6 +92,10 @@ void describe_airplane(const struct airplane_def *a, enum view v,
 
 /* A section's outline, chord across the grid, thickness true to scale. */
 void render_section(struct grid *g, const struct naca_section *s);
+/* The same with cells cell_aspect times as tall as wide (1 for a grid of
+ * half-cells that render_half_blocks() joins). */
+void render_section_cells(struct grid *g, const struct naca_section *s,
+    double cell_aspect);
 void describe_section(const struct naca_section *s, char *buf, size_t size);
 
 #endif

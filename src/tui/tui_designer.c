@@ -690,11 +690,21 @@ static void draw_section(struct designer *g, WINDOW *w, int y0, int x0,
 	    PHYS_OK)
 		return;
 	mvwprintw(w, y0, x0, "section NACA %s", sec.code);
-	grid = grid_create(cols, rows);
-	row = malloc((size_t)cols + 1);
-	render_section(grid, &sec);
-	for (int y = 0; y < rows && row != NULL; y++)
-		mvwaddnstr(w, y0 + 1 + y, x0, grid_row(grid, y, row), cols);
+	{
+		/* Half blocks as the views have them: twice the rows. */
+		bool half = session_draw_utf8(g->t->s) && !session_speech(g->t->s);
+		size_t row_size = (size_t)cols * 4 + 1;
+		grid = grid_create(cols, half ? 2 * rows : rows);
+		row = malloc(row_size);
+		render_section_cells(grid, &sec, half ? 1.0 : 2.0);
+		for (int y = 0; y < rows && row != NULL; y++) {
+			if (half)
+				render_half_blocks(grid, y, row, row_size);
+			else
+				grid_row(grid, y, row);
+			mvwaddstr(w, y0 + 1 + y, x0, row);
+		}
+	}
 	free(row);
 	grid_free(grid);
 }
