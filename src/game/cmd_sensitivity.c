@@ -283,9 +283,12 @@ bool sensitivity_step_words(struct session *s, const struct design *d,
 	if (f < 0 || !sensitivity_step(s, d, part, panel, q, step,
 	    (enum req_figure)f, &h, &change))
 		return false;
-	report_typed_pair(s, fabs(h), q->unit, false, typed, sizeof typed);
-	report_format_in(s, fabs(change), cmd_figure_qty((enum req_figure)f), by,
-	    sizeof by);
+	/* For a designer's cell: the step in the slider's own unit, as its
+	 * row shows it, the change in symbols. */
+	snprintf(typed, sizeof typed, "%g%s%s", fabs(h), q->unit[0] ? " " : "",
+	    q->unit);
+	report_format_cell(s, fabs(change), cmd_figure_qty((enum req_figure)f),
+	    by, sizeof by);
 	if (strspn(by, "0.") == strcspn(by, " "))
 		snprintf(buf, size, "step %c%s: %s unchanged", h > 0 ? '+' : '-',
 		    typed, mission_figure_label((enum req_figure)f));

@@ -42,6 +42,7 @@ struct report {
 	struct text_line *lines;
 	int n_lines, cap_lines, block;
 	bool indented;
+	bool symbols;        /* units as symbols whatever the speech setting */
 };
 
 /* How a quantity reads in text: unit, factor from SI, decimals. */
@@ -124,7 +125,7 @@ static bool aviation(const struct report *r)
 
 static bool speech(const struct report *r)
 {
-	return r->s != NULL && session_speech(r->s);
+	return r->s != NULL && !r->symbols && session_speech(r->s);
 }
 
 static const struct qty_text *text_of(const struct report *r, enum qty q)
@@ -215,6 +216,14 @@ void report_format_in(struct session *s, double si, enum qty q, char *buf,
     size_t size)
 {
 	struct report r = { .s = s };
+
+	format_value(&r, si, q, buf, size);
+}
+
+void report_format_cell(struct session *s, double si, enum qty q, char *buf,
+    size_t size)
+{
+	struct report r = { .s = s, .symbols = true };
 
 	format_value(&r, si, q, buf, size);
 }

@@ -123,6 +123,11 @@ void report_format(const struct report *r, double si, enum qty q, char *buf,
 void report_format_in(struct session *s, double si, enum qty q, char *buf,
     size_t size);
 
+/* The same for a cell of the full-screen face, which no speech reads (a
+ * screen reader has the text mode): units in symbols, so it fits. */
+void report_format_cell(struct session *s, double si, enum qty q, char *buf,
+    size_t size);
+
 /* How q reads in s's units: the factor from SI, and its unit's symbol
  * ("kt") into *unit. */
 double report_factor_in(const struct session *s, enum qty q,

@@ -59,7 +59,8 @@ bool sensitivity_step(struct session *s, const struct design *d, int part,
     int panel, const struct design_param *q, double step, enum req_figure f,
     double *h, double *change);
 /* The same in words for the figure of key (mission_figure_from_key()),
- * in s's units: "step +0.1 m: stall speed -0.21 m/s", "step -1 deg:
+ * for a designer's cell (the step in its slider's unit, the change in s's
+ * units as symbols): "step +0.1 m: stall speed -0.21 m/s", "step -1 deg:
  * stall speed unchanged" (as shown); false when it cannot be found. */
 bool sensitivity_step_words(struct session *s, const struct design *d,
     int part, int panel, const struct design_param *q, double step,

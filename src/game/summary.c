@@ -48,7 +48,7 @@ static struct summary_row *add(struct session *s, struct summary_row *rows,
 	r->cue = NULL;
 	r->missing[0] = '\0';
 	if (isfinite(si))
-		report_format_in(s, si, q, r->value, sizeof r->value);
+		report_format_cell(s, si, q, r->value, sizeof r->value);
 	else
 		snprintf(r->value, sizeof r->value, "none");
 	(*n)++;
@@ -179,7 +179,7 @@ int summary_rows_of(struct session *s, const struct design *d,
 		add(s, rows, &n, "field", pc.field_elevation_m, Q_ALTITUDE, NULL);
 	if (pc.isa_offset_k != 0.0) {
 		char dt[40];
-		report_format_in(s, pc.isa_offset_k, Q_TEMP_DIFF, dt, sizeof dt);
+		report_format_cell(s, pc.isa_offset_k, Q_TEMP_DIFF, dt, sizeof dt);
 		snprintf(add(s, rows, &n, "day", NAN, Q_NUMBER, NULL)->value,
 		    sizeof rows[0].value, "ISA %s%s", pc.isa_offset_k > 0.0 ? "+" :
 		    "", dt);

@@ -2,7 +2,9 @@
  * The open design's key figures as short labelled rows, each with a cue in
  * words when it is in trouble ("UNSTABLE"), and the `why` figure that
  * explains it: what the hangar's live figures panel shows after every
- * change. The values are in the session's units.
+ * change. The values are in the session's units, as symbols whatever the
+ * speech setting: cells that must fit (a screen reader has the text
+ * mode).
  */
 #ifndef RBT_SUMMARY_H
 #define RBT_SUMMARY_H

@@ -57,14 +57,14 @@ static void draw_card(struct tui *t, WINDOW *w, const struct catalog_entry *e,
 			;
 	}
 	wattroff(w, A_BOLD);
-	report_format_in(t->s, mass, Q_MASS, value, sizeof value);
+	report_format_cell(t->s, mass, Q_MASS, value, sizeof value);
 	if (y < h - 1)
 		mvwprintw(w, y++, 2, "%s, %s", catalog_category_name(e->category),
 		    value);
 	if (against != NULL && y < h - 1) {
 		double by = mass - entry_mass(against);
 		char diff[48], line[96];
-		report_format_in(t->s, fabs(by), Q_MASS, diff, sizeof diff);
+		report_format_cell(t->s, fabs(by), Q_MASS, diff, sizeof diff);
 		if (by == 0.0)
 			snprintf(line, sizeof line, "as heavy as the pinned one");
 		else

@@ -286,7 +286,7 @@ static void gauge(struct flight_ui *f, int y, const char *label,
 {
 	char v[48], text[128];
 
-	report_format_in(f->t->s, si, q, v, sizeof v);
+	report_format_cell(f->t->s, si, q, v, sizeof v);
 	snprintf(text, sizeof text, "%-11s %s", v, more);
 	gauge_row(f, y, label, text);
 }
@@ -540,6 +540,14 @@ static void draw_flight(struct flight_ui *f, const struct flight_run *r)
 			char ended[sizeof reason + 48];
 			snprintf(ended, sizeof ended, "Ended: %s (Esc: the debrief)",
 			    reason);
+			/* Esc is in the key bar too: left out where it does not fit;
+			 * and a reason too long for the row is the log's last line,
+			 * wrapped whole there. */
+			if (tui_width(ended) > t->w - 4)
+				snprintf(ended, sizeof ended, "Ended: %s", reason);
+			if (tui_width(ended) > t->w - 4)
+				snprintf(ended, sizeof ended, "Ended: why is the last line "
+				    "below (Esc: the debrief)");
 			tui_cell(t, f->win, log_top - 1, 2, t->w - 4, ended);
 		}
 		if (t->colour)

@@ -1,7 +1,8 @@
 #!/bin/sh
 # No cell of text is cut: every screen of the full-screen face, at 80x24
 # and at 100x30, in UTF-8 and in the C locale, drawn while the game notes
-# each cut tui_cell() could not avoid by its rule (RBT_CUT_LOG): the
+# each cut tui_cell() could not avoid by its rule (RBT_CUT_LOG), and once
+# more with speech on (units in words in what is said, not in cells): the
 # hangar and its areas, a designer for every part of the trainer and the
 # bizjet, the catalog, the pages, a mission's designer, the tag, a flight
 # and its debrief. A cut fails the test with the text and the width it
@@ -79,20 +80,26 @@ screens() {
 	keys Escape
 }
 
-for size in "80 24" "100 30"; do
+for size in "80 24" "100 30" "80 24 speech"; do
 	for locale in C.UTF-8 C; do
 		set -- $size
-		log=$tmp/cuts-$1x$2-$locale.log
+		[ "${3:-}" = speech ] && [ "$locale" = C ] && continue
+		log=$tmp/cuts-$1x$2-$locale${3:-}.log
 		rm -f "$log"
 		RBT_LOCALE=$locale GAME_ENV="RBT_CUT_LOG=$log RBT_RECOVERY_AS_ROOT=1" \
 		    start
 		t resize-window -t game -x "$1" -y "$2"
-		screens "$1x$2, $locale"
+		if [ "${3:-}" = speech ]; then
+			wait_for "speech on: the hangar" "Remove Before Takeoff - hangar"
+			keys ':' 'speech on' Enter
+		fi
+		screens "$1x$2, $locale${3:+, $3}"
+		name="$1x$2, $locale${3:+, $3}"
 		if [ -s "$log" ]; then
-			bad "$1x$2, $locale: no cell of text is cut ($(wc -l <"$log") cuts)"
+			bad "$name: no cell of text is cut ($(wc -l <"$log") cuts)"
 			sed 's/^/    cut to /' "$log" | sort | uniq | head -40
 		else
-			ok "$1x$2, $locale: no cell of text is cut"
+			ok "$name: no cell of text is cut"
 		fi
 		stop_server
 	done
