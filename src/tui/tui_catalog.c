@@ -1,6 +1,7 @@
 /*
- * The catalog's grid, over the whole hangar: the parts in two columns (the
- * menu library), and a card about the highlighted one beside it. The card
+ * The catalog's grid, over the whole hangar: the parts in columns (the
+ * menu library), and a card about the highlighted one beside them, or
+ * under them where that gives the names two columns (at 80 columns). The card
  * is a part of the grid's window, so the cursor can stay on the item (where
  * a braille display reads) while the card changes.
  * Enter pins the card, so it stays on that part, above, while the cursor
@@ -38,7 +39,7 @@ static double entry_mass(const struct catalog_entry *e)
 static void draw_card(struct tui *t, WINDOW *w, const struct catalog_entry *e,
     const char *title, const struct catalog_entry *against)
 {
-	int inner = CARD_W - 4, y = 1, h = getmaxy(w);
+	int inner = getmaxx(w) - 4, y = 1, h = getmaxy(w);
 	double mass = entry_mass(e);
 	char value[48];
 	/* The catalog's words, shown by the rule for text from outside. */
@@ -107,7 +108,10 @@ static void draw_frame(struct tui *t, WINDOW *w, int n, int shown)
  * all the same) when a name is too long for the grid. */
 struct grid_wins {
 	WINDOW *frame, *sub, *card;
+	bool below;          /* the card under the grid, not beside it */
 };
+
+#define CARD_BELOW_H 10   /* the card's rows when it is under the grid */
 
 static bool lay_out(struct tui *t, MENU *menu, int n, int widest,
     ITEM *keep, struct grid_wins *g)
@@ -115,10 +119,20 @@ static bool lay_out(struct tui *t, MENU *menu, int n, int widest,
 	int rows = t->h - 4, grid_w = t->w - CARD_W - 5;
 	int cols = grid_w / (widest + 3);
 
+	/* Where the names take one column beside the card, two fit with the
+	 * card under them (at 80 columns), when there are rows for it. */
+	g->below = cols < 2 && (t->w - 4) / (widest + 3) >= 2 &&
+	    rows - CARD_BELOW_H >= 6;
+	if (g->below) {
+		grid_w = t->w - 4;
+		rows -= CARD_BELOW_H;
+		cols = grid_w / (widest + 3);
+	}
 	cols = cols < 1 ? 1 : cols;     /* as many as the longest name lets */
 	g->frame = newwin(t->h, t->w, 0, 0);
 	g->sub = derwin(g->frame, rows, grid_w, 2, 2);
-	g->card = derwin(g->frame, rows, CARD_W, 2, t->w - CARD_W - 2);
+	g->card = g->below ? derwin(g->frame, CARD_BELOW_H, t->w - 4, 2 + rows,
+	    2) : derwin(g->frame, rows, CARD_W, 2, t->w - CARD_W - 2);
 	keypad(g->frame, TRUE);
 	wtimeout(g->frame, TUI_KEY_WAIT_MS);
 	set_menu_win(menu, g->frame);
@@ -212,13 +226,15 @@ void catalog_screen(struct tui *t)
 
 		e = item_userptr(items[cur]);
 		if (pinned >= 0 && pinned != cur) {
-			/* Two cards: the pinned part above, the one looked at under
-			 * it, compared. */
-			int half = getmaxy(g.card) / 2;
+			/* Two cards: the pinned part above (on the left, under the
+			 * grid), the one looked at after it, compared. */
+			int card_h = getmaxy(g.card), card_w = getmaxx(g.card);
 			const struct catalog_entry *pin = item_userptr(items[pinned]);
-			WINDOW *top = derwin(g.card, half, CARD_W, 0, 0);
-			WINDOW *low = derwin(g.card, getmaxy(g.card) - half, CARD_W,
-			    half, 0);
+			WINDOW *top = g.below ? derwin(g.card, card_h, card_w / 2, 0,
+			    0) : derwin(g.card, card_h / 2, card_w, 0, 0);
+			WINDOW *low = g.below ? derwin(g.card, card_h, card_w -
+			    card_w / 2, 0, card_w / 2) : derwin(g.card, card_h -
+			    card_h / 2, card_w, card_h / 2, 0);
 			if (top != NULL && low != NULL) {
 				draw_card(t, top, pin, "pinned (Enter unpins)", NULL);
 				draw_card(t, low, e, "the part", pin);

@@ -86,18 +86,21 @@ keys a
 wait_for "a opens the catalog's grid" "The catalog: 33 parts"
 wait_for "with a card about the highlighted part" "the part ─"
 wait_for "the first is highlighted and on the card" "│ Four-seat cabin fuselage *│"
-keys Down
+wait_for "at 80 columns the names take two columns, the card under them" \
+    "> Four-seat cabin fuselage  *Slim glider fuselage"
+keys Right
 wait_for "the card follows the cursor" "│ Slim glider fuselage *│"
 keys Enter
 wait_for "Enter pins the card" "pinned (Enter unpins)"
-keys Down
+keys Left Down
 wait_for "a pinned card stays on its part" "> Pressurised small-jet fuselage"
 wait_for "...still the pinned one" "│ Slim glider fuselage *│"
-wait_for "...and under it the part looked at, compared with it" \
+wait_for "...and beside it the part looked at, compared with it" \
     "630.0 kg heavier than pinned"
 t resize-window -t game -x 110 -y 30
 wait_for "a resize lays the grid out again, the highlight where it was" \
-    "^│ > Pressurised small-jet fuselage  *│ fuselages, 70.0 kg  *│ │$"
+    "> Pressurised small-jet fuselage"
+wait_for "...the pinned card still there" "│ Slim glider fuselage *│"
 t resize-window -t game -x 60 -y 20
 wait_for "too small, the catalog waits" "the catalog waits"
 t resize-window -t game -x 80 -y 24
@@ -105,7 +108,8 @@ wait_for "back at 80x24, the card still pinned" "│ Slim glider fuselage *│"
 keys Enter
 wait_for "Enter again unpins it, and it follows again" \
     "│ Pressurised small-jet fuselage *│"
-keys_times 17 Down
+keys_times 8 Down
+keys Right
 wait_for "the grid scrolls to the tanks" "│ Small fuel tank, 60 litres *│"
 keys a
 wait_for "a adds the highlighted part" "Added Small fuel tank, 60 litres as 'tank'"
