@@ -1131,10 +1131,10 @@ static bool set_together(struct session *s, struct design_part *p,
     const struct design_param *row, int s0, int s1, double v, char *what,
     size_t size)
 {
-	int n = p->n_panels[SIDE_RIGHT];
+	int n = p->n_panels[SIDE_RIGHT], bad;
 	bool span = strcmp(row->key, "span_m") == 0;
 	bool scale = span || strcmp(row->key, "root_chord_m") == 0;
-	double was = 0.0, area = design_part_planform_area(p), by;
+	double was, area = design_part_planform_area(p), by, to;
 	char typed[64], other[64], mass[64], how[96];
 
 	if (row->scope != PARAM_PANEL || n < 2) {
@@ -1143,23 +1143,15 @@ static bool set_together(struct session *s, struct design_part *p,
 		    "in this" : "one panel");
 		return false;
 	}
-	for (int k = 0; k < (span ? n : 1); k++)
-		was += design_param_get(row, &p->panels[SIDE_RIGHT][k]);
-	if (scale && was <= 0.0)
-		return false;
+	was = design_panels_together_value(p, row);
 	by = scale ? v / was : v - was;
-	for (int side = s0; side <= s1; side++)
-		for (int k = 0; k < p->n_panels[side]; k++) {
-			double *x = design_param_ref(row, &p->panels[side][k]);
-			double to = scale ? *x * by : *x + by;
-			if (to < row->min || to > row->max) {
-				session_errorf(s, "panel %d's %s would be %.4g %s, outside "
-				    "%g to %g: nothing was set", k + 1, row->label, to,
-				    row->unit, row->min, row->max);
-				return false;
-			}
-			*x = to;
-		}
+	if (!design_set_panels_together(p, row, s0, s1, v, &bad, &to)) {
+		if (bad >= 0)
+			session_errorf(s, "panel %d's %s would be %.4g %s, outside %g "
+			    "to %g: nothing was set", bad + 1, row->label, to,
+			    row->unit, row->min, row->max);
+		return false;
+	}
 	report_typed(s, v, row->unit, typed, sizeof typed, other, sizeof other);
 	if (scale)
 		snprintf(how, sizeof how, "each panel's %s times %.4g", row->label,
@@ -1171,7 +1163,7 @@ static bool set_together(struct session *s, struct design_part *p,
 	    "%s%s%s%s (it was %.4g%s%s): %s, as one change", row->label, p->id,
 	    n, span ? "a total of " : "", typed, other[0] ? " " : "", other, was,
 	    row->unit[0] ? " " : "", row->unit, how);
-	if (design_follow_area(p, area)) {
+	if (design_part_planform_area(p) != area) {
 		report_format_in(s, p->mass_kg, Q_MASS, mass, sizeof mass);
 		snprintf(what + strlen(what), size - strlen(what), "; its mass "
 		    "follows its area, now %s.", mass);

@@ -145,36 +145,29 @@ static void collect_figures(struct sensitivity *out, const struct design *d,
 
 /* d with knob k moved by h: a panel's value on both sides, the surface's
  * mass following its area as `set` has it. */
-static void moved(const struct design *d, const struct sensitivity_knob *k,
+static bool moved(const struct design *d, const struct sensitivity_knob *k,
     double h, struct design *out)
 {
 	struct design_part *p;
+	double to;
+	int bad;
 
 	*out = *d;
 	p = &out->parts[k->part];
-	if (k->panel == SENSITIVITY_ALL_PANELS) {
-		/* Every panel as one, as `set --panel all --together` moves
-		 * them: the spans and chords scaled, the rest shifted. */
-		bool scale = strcmp(k->param->key, "span_m") == 0 ||
-		    strcmp(k->param->key, "root_chord_m") == 0;
-		double area = design_part_planform_area(p);
-		for (int side = SIDE_LEFT; side <= SIDE_RIGHT; side++)
-			for (int i = 0; i < p->n_panels[side]; i++) {
-				double *x = design_param_ref(k->param, &p->panels[side][i]);
-				*x = scale ? *x * (k->value + h) / k->value : *x + h;
-			}
-		design_follow_area(p, area);
-		return;
-	}
+	/* Every panel as one, as `set --panel all --together` moves them. */
+	if (k->panel == SENSITIVITY_ALL_PANELS)
+		return design_set_panels_together(p, k->param, SIDE_LEFT,
+		    SIDE_RIGHT, k->value + h, &bad, &to);
 	if (k->panel < 0) {
 		*design_param_ref(k->param, p) = k->value + h;
-		return;
+		return true;
 	}
 	for (int side = SIDE_LEFT; side <= SIDE_RIGHT; side++)
 		if (k->panel < p->n_panels[side])
 			design_set_panels(p, k->param, side, side, k->panel, k->panel,
 			    design_param_get(k->param, &p->panels[side][k->panel]) +
 			    h);
+	return true;
 }
 
 /* Figure i's change relative to its size, to rank changes of different
@@ -218,9 +211,8 @@ bool sensitivity_find(struct session *s, const struct cmd_call *c,
 		double h = k->value + k->step <= k->hi ? k->step : -k->step;
 		k->rank = 0.0;
 		k->found = false;
-		moved(d, k, h, &step);
 		k->h = h;
-		if (!design_check(&step, err, sizeof err))
+		if (!moved(d, k, h, &step) || !design_check(&step, err, sizeof err))
 			continue;
 		cmd_figures_at(s, c, &step, out->figures, out->n_figures, now,
 		    &out->conditions);
@@ -252,19 +244,12 @@ bool sensitivity_step(struct session *s, const struct design *d, int part,
 	k.panel = panel;
 	k.param = q;
 	k.step = step;
-	if (panel == SENSITIVITY_ALL_PANELS && strcmp(q->key, "span_m") == 0)
-		for (int i = 0; i < p->n_panels[SIDE_RIGHT]; i++)
-			k.value += p->panels[SIDE_RIGHT][i].span_m;
-	else
-		k.value = design_param_get(q, panel < 0 ? (const void *)p :
-		    (const void *)&p->panels[SIDE_RIGHT][panel ==
-		    SENSITIVITY_ALL_PANELS ? 0 : panel]);
+	k.value = panel == SENSITIVITY_ALL_PANELS ?
+	    design_panels_together_value(p, q) : design_param_get(q, panel < 0 ?
+	    (const void *)p : (const void *)&p->panels[SIDE_RIGHT][panel]);
 	*h = k.value + step <= q->max ? step : -step;
-	if (k.value == 0.0 && panel == SENSITIVITY_ALL_PANELS &&
-	    (strcmp(q->key, "span_m") == 0 || strcmp(q->key, "root_chord_m") == 0))
-		return false;
-	moved(d, &k, *h, &stepped);
-	if (!design_check(&stepped, err, sizeof err))
+	if (!moved(d, &k, *h, &stepped) ||
+	    !design_check(&stepped, err, sizeof err))
 		return false;
 	cmd_figures_at(s, NULL, d, &f, 1, &base, &pc);
 	cmd_figures_at(s, NULL, &stepped, &f, 1, &now, &pc);

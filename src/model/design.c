@@ -402,6 +402,48 @@ bool design_set_panels(struct design_part *p, const struct design_param *row,
 	return design_follow_area(p, area);
 }
 
+double design_panels_together_value(const struct design_part *p,
+    const struct design_param *row)
+{
+	bool span = strcmp(row->key, "span_m") == 0;
+	double v = 0.0;
+
+	for (int k = 0; k < (span ? p->n_panels[SIDE_RIGHT] : 1); k++)
+		v += design_param_get(row, &p->panels[SIDE_RIGHT][k]);
+	return v;
+}
+
+bool design_set_panels_together(struct design_part *p,
+    const struct design_param *row, int s0, int s1, double v, int *bad,
+    double *bad_value)
+{
+	bool scale = strcmp(row->key, "span_m") == 0 ||
+	    strcmp(row->key, "root_chord_m") == 0;
+	double was = design_panels_together_value(p, row);
+	double by = scale ? v / was : v - was, area = design_part_planform_area(p);
+
+	*bad = -1;
+	*bad_value = NAN;
+	if (scale && !(was > 0.0))
+		return false;
+	/* Every panel first, so a refusal leaves them all as they were. */
+	for (int pass = 0; pass < 2; pass++)
+		for (int side = s0; side <= s1; side++)
+			for (int k = 0; k < p->n_panels[side]; k++) {
+				double *x = design_param_ref(row, &p->panels[side][k]);
+				double to = scale ? *x * by : *x + by;
+				if (pass == 1) {
+					*x = to;
+				} else if (to < row->min || to > row->max) {
+					*bad = k;
+					*bad_value = to;
+					return false;
+				}
+			}
+	design_follow_area(p, area);
+	return true;
+}
+
 bool design_mass_follows_area(const struct design_part *was,
     const struct design_part *now)
 {

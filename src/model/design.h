@@ -353,6 +353,21 @@ bool design_mass_follows_area(const struct design_part *was,
  * free); whether the mass followed. */
 bool design_set_panels(struct design_part *p, const struct design_param *row,
     int s0, int s1, int p0, int p1, double v);
+/* What `set --panel all --together` sets of surface p's panels: the
+ * total span of one side's for span_m, else the first panel's value. */
+double design_panels_together_value(const struct design_part *p,
+    const struct design_param *row);
+
+/* Moves every panel of sides s0 to s1 of surface p as one, so that the
+ * value above becomes v, their differences kept: the spans and root
+ * chords scaled, the rest shifted by as much; the mass follows the area.
+ * False, p untouched, when a panel would leave row's range (or the value
+ * to scale is not above 0): that panel (from 0) into *bad and its value
+ * into *bad_value. */
+bool design_set_panels_together(struct design_part *p,
+    const struct design_param *row, int s0, int s1, double v, int *bad,
+    double *bad_value);
+
 /* The same scaling alone, for a change of p's panels that left its area
  * other than area_before; whether the mass followed. */
 bool design_follow_area(struct design_part *p, double area_before);
