@@ -215,18 +215,26 @@ static void drop_line(void *user, enum session_line kind, const char *line)
 	sink = (double)strlen(line);
 }
 
-/* The heaviest edit: a wing parameter, every figure it shows worked out
- * again, from the command's words to its printed answer. */
-static void bench_edit(void)
+/* A session that writes nothing and says nothing, the trainer open. */
+static struct session *trainer_session(void)
 {
 	struct session *s = session_create("data");
-	const int n = 200;
-	double t0;
 
 	session_set_output(s, drop_line, NULL);
 	session_set_read_only(s, true);
 	if (cmd_run_line(s, "open trainer") != CMD_OK)
 		die("cannot open the trainer");
+	return s;
+}
+
+/* The heaviest edit: a wing parameter, every figure it shows worked out
+ * again, from the command's words to its printed answer. */
+static void bench_edit(void)
+{
+	struct session *s = trainer_session();
+	const int n = 200;
+	double t0;
+
 	t0 = now_s();
 	for (int i = 0; i < n; i++) {
 		char line[64];
@@ -248,14 +256,10 @@ static void bench_edit(void)
 static void bench_sensitivity(void)
 {
 	static struct sensitivity sv;
-	struct session *s = session_create("data");
+	struct session *s = trainer_session();
 	const int n = 3;
 	double t0;
 
-	session_set_output(s, drop_line, NULL);
-	session_set_read_only(s, true);
-	if (cmd_run_line(s, "open trainer") != CMD_OK)
-		die("cannot open the trainer");
 	t0 = now_s();
 	for (int i = 0; i < n; i++)
 		if (!sensitivity_find(s, NULL, session_design(s), -1, false, &sv))
@@ -273,7 +277,7 @@ static void bench_sensitivity(void)
  * ahead, its section) into grids of the designer's size at 80x24. */
 static void bench_designer_step(void)
 {
-	struct session *s = session_create("data");
+	struct session *s = trainer_session();
 	struct summary_row rows[SUMMARY_ROWS_MAX];
 	struct grid *top = grid_create(30, 9), *front = grid_create(30, 4);
 	struct grid *sec = grid_create(30, 5);
@@ -284,10 +288,6 @@ static void bench_designer_step(void)
 	char err[256];
 	double t0;
 
-	session_set_output(s, drop_line, NULL);
-	session_set_read_only(s, true);
-	if (cmd_run_line(s, "open trainer") != CMD_OK)
-		die("cannot open the trainer");
 	session_set_verbosity(s, 0);
 	airfoil_parse_naca("2412", &ns);
 	t0 = now_s();

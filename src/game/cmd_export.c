@@ -21,37 +21,25 @@
 #include "../model/userdir.h"
 #include "../physics/perf.h"
 
-/* Whether an XML file's comment says rbt wrote it. */
-static bool written_by_rbt_xml(const char *path)
-{
-	char line[512];
-	bool ours_too = false;
-	FILE *f = fopen(path, "r");
-
-	for (int i = 0; f != NULL && i < 4 && fgets(line, sizeof line, f); i++)
-		ours_too |= strstr(line, "written by rbt") != NULL;
-	if (f != NULL)
-		fclose(f);
-	return ours_too;
-}
-
 /* Whether the file at path may be replaced: there is none, or rbt wrote
- * it (its first lines say so, or it is a section file of ours). */
+ * it (one of its first four lines says so: the AVL files' title or
+ * comment, the XML's comment), or it is a section file of ours. */
 static bool ours(const char *path)
 {
-	char line[2][512] = { "", "" };
+	char line[512], first[8] = "";
+	bool said = false;
 	FILE *f = fopen(path, "r");
 
 	if (f == NULL)
 		return errno == ENOENT;
-	for (int i = 0; i < 2 && fgets(line[i], sizeof line[i], f) != NULL; i++)
-		;
+	for (int i = 0; i < 4 && fgets(line, sizeof line, f) != NULL; i++) {
+		if (i == 0)
+			snprintf(first, sizeof first, "%.5s", line);
+		said |= strstr(line, "ritten by rbt") != NULL;
+	}
 	fclose(f);
-	return strstr(line[0], "written by rbt") != NULL ||
-	    strstr(line[1], "Written by rbt") != NULL ||
-	    (strncmp(line[0], "<?xml", 5) == 0 && strstr(line[1], "explane") &&
-	    strstr(path, ".xml") != NULL && written_by_rbt_xml(path)) ||
-	    (strstr(path, "-naca") != NULL && strncmp(line[0], "NACA ", 5) == 0);
+	return said || (strstr(path, "-naca") != NULL &&
+	    strcmp(first, "NACA ") == 0);
 }
 
 /* What writer made of a stream, saved at path; false, said, when not. */
