@@ -157,7 +157,7 @@ static void load_settings(struct session *s)
 	session_set_verbosity(s, (int)st.verbosity);
 	session_set_bell(s, st.bell);
 	session_set_announce(s, st.announce_s);
-	session_set_utf8(s, st.utf8_drawing);
+	session_set_drawing(s, st.drawing);
 }
 
 /* Headless output: results to stdout, the reasons for failure to stderr. */

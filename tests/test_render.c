@@ -281,6 +281,31 @@ static void test_half_blocks(void **state)
 	grid_free(g);
 }
 
+/* Braille: a cell of two columns by four rows to a character, its dots
+ * numbered as Unicode's braille block has them (The Unicode Standard,
+ * ch. 21.1, "Braille Patterns": dot n is bit n - 1, dots 1-3 and 7 down
+ * the left column, 4-6 and 8 down the right). */
+static void test_braille(void **state)
+{
+	struct grid *g = grid_create(5, 8);
+	char row[64];
+
+	(void)state;
+	grid_put(g, 0, 0, '-');         /* dot 1 */
+	grid_put(g, 1, 3, '|');         /* dot 8 */
+	grid_put(g, 3, 0, '*');         /* the second cell's dot 4 */
+	grid_put(g, 4, 2, '/');         /* the third cell's dot 3 */
+	assert_string_equal(render_braille(g, 0, row, sizeof row),
+	    "\u2881\u2808\u2804");
+	for (int y = 4; y < 8; y++)
+		for (int x = 0; x < 2; x++)
+			grid_put(g, x, y, '=');
+	assert_string_equal(render_braille(g, 1, row, sizeof row), "\u28ff");
+	/* Too small a buffer: whole cells only, still a string. */
+	assert_string_equal(render_braille(g, 0, row, 5), "\u2881");
+	grid_free(g);
+}
+
 static void test_axis_numbers_fit(void **state)
 {
 	static struct plot p;
@@ -408,6 +433,7 @@ int main(void)
 		cmocka_unit_test(test_the_scale_bar_stays_whole),
 		cmocka_unit_test(test_axis_numbers_fit),
 		cmocka_unit_test(test_half_blocks),
+		cmocka_unit_test(test_braille),
 		cmocka_unit_test(test_a_fixed_scale_shows_a_change),
 		cmocka_unit_test(test_zoom_about_the_centre_of_mass),
 		cmocka_unit_test(test_section),

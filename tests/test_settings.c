@@ -38,14 +38,14 @@ static void test_defaults_and_round_trip(void **state)
 	s.aviation_units = s.speech = s.bell = true;
 	s.verbosity = VERBOSITY_FULL;
 	s.announce_s = 12.5;
-	s.utf8_drawing = true;
+	s.drawing = DRAWING_BRAILLE;
 	assert_true(settings_save(path, &s, err, sizeof err));
 	assert_true(settings_load(path, &back, &missing, err, sizeof err));
 	assert_false(missing);
 	assert_true(back.aviation_units && back.speech && back.bell);
 	assert_int_equal(back.verbosity, VERBOSITY_FULL);
 	assert_near(back.announce_s, 12.5, 0.0);
-	assert_true(back.utf8_drawing);
+	assert_int_equal(back.drawing, DRAWING_BRAILLE);
 }
 
 static void test_where_it_lives(void **state)
@@ -91,6 +91,11 @@ static void test_bad_files(void **state)
 	    "\"yes\"}", "bell: must be true or false, got a string");
 	expect_bad("{\"format\": \"rbt-settings\", \"version\": 1, "
 	    "\"announce_s\": -1}", "announce_s: must be a number from 0 to 600 s");
+	expect_bad("{\"format\": \"rbt-settings\", \"version\": 1, "
+	    "\"drawing\": \"dots\"}", "drawing: must be \"ascii\", \"utf8\" "
+	    "or \"braille\"");
+	expect_bad("{\"format\": \"rbt-settings\", \"version\": 1, "
+	    "\"drawing\": true}", "drawing: must be");
 }
 
 /* Inputs that once broke a fuzzer (tests/fuzz/regress/settings/): each is

@@ -125,7 +125,7 @@ static void save_settings(struct session *s)
 	st.verbosity = (enum settings_verbosity)session_verbosity(s);
 	st.bell = session_bell(s);
 	st.announce_s = session_announce(s);
-	st.utf8_drawing = session_utf8(s);
+	st.drawing = session_drawing(s);
 	if (!settings_save(path, &st, err, sizeof err))
 		session_errorf(s, "not kept for next time: %s", err);
 }
@@ -296,21 +296,31 @@ enum cmd_status cmd_announce(struct session *s, const struct cmd_call *c)
 
 enum cmd_status cmd_drawing(struct session *s, const struct cmd_call *c)
 {
+	static const char *const said[] = {
+		[DRAWING_ASCII] = "plain ASCII (- | / \\ *)",
+		[DRAWING_UTF8] = "UTF-8 line characters, the designer's views in "
+		    "half blocks",
+		[DRAWING_BRAILLE] = "UTF-8 line characters, the designer's views "
+		    "in braille dots (two by four to a cell)",
+	};
+	enum drawing_style d = session_drawing(s);
+
 	if (c->argc > 1) {
-		if (strcmp(c->argv[1], "ascii") != 0 &&
-		    strcmp(c->argv[1], "utf8") != 0) {
-			session_errorf(s, "drawing is ascii or utf8, got '%s'",
+		if (!drawing_style_parse(c->argv[1], &d)) {
+			session_errorf(s, "drawing is ascii, utf8 or braille, got '%s'",
 			    c->argv[1]);
 			return CMD_ERROR;
 		}
-		session_set_utf8(s, strcmp(c->argv[1], "utf8") == 0);
+		session_set_drawing(s, d);
 	}
-	session_printf(s, "Pictures are drawn with %s.", session_utf8(s) ?
-	    "UTF-8 line characters" : "plain ASCII (- | / \\ *)");
-	if (session_utf8(s) && session_ascii_only(s))
+	session_printf(s, "Pictures are drawn with %s.", said[d]);
+	if (d != DRAWING_ASCII && session_ascii_only(s))
 		session_printf(s, "Here they stay in ASCII all the same: this "
 		    "terminal's locale is not UTF-8, or --ascii was asked for. The "
 		    "setting holds where UTF-8 can be shown.");
+	else if (d != DRAWING_ASCII)
+		session_printf(s, "Half blocks and dots are for the eye: with speech "
+		    "on, and in the text mode, the views are drawn in lines.");
 	if (c->argc > 1)
 		save_settings(s);
 	return CMD_OK;

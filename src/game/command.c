@@ -677,9 +677,11 @@ static const struct cmd_entry table[] = {
 	  "Says a short reading every SECONDS of flight during a wait or until, "
 	  "as well as its events. Kept for next time.",
 	  0, 1, cmd_announce, NULL, CMD_ARG_NONE, CMD_ARG_NONE, "the game" },
-	{ "drawing", "[ascii|utf8]", "how pictures are drawn",
+	{ "drawing", "[ascii|utf8|braille]", "how pictures are drawn",
 	  "Draws views and plots in plain ASCII (the default, which every "
-	  "terminal shows) or with UTF-8 line characters. Kept for next time.",
+	  "terminal shows) or with UTF-8 line characters; the designer's views "
+	  "then in half blocks, or with braille in braille dots. Kept for next "
+	  "time.",
 	  0, 1, cmd_drawing, NULL, CMD_ARG_NONE, CMD_ARG_NONE, "the game" },
 	{ "keys", "", "the full-screen hangar's keys",
 	  "Every key of the full-screen hangar, where it works, and the "

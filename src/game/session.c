@@ -47,7 +47,8 @@ struct session {
 	int history_head, history_count;
 
 	enum session_units units;
-	bool json, speech, read_only, edits_only, bell, utf8, ascii_only;
+	bool json, speech, read_only, edits_only, bell, ascii_only;
+	enum drawing_style drawing;
 	int page_width;             /* session_page_width() */
 	bool charset_utf8;            /* the face shows UTF-8 text */
 	int verbosity;
@@ -381,14 +382,14 @@ int session_verbosity(const struct session *s)
 	return s->verbosity;
 }
 
-void session_set_utf8(struct session *s, bool on)
+void session_set_drawing(struct session *s, enum drawing_style d)
 {
-	s->utf8 = on;
+	s->drawing = d;
 }
 
-bool session_utf8(const struct session *s)
+enum drawing_style session_drawing(const struct session *s)
 {
-	return s->utf8;
+	return s->drawing;
 }
 
 void session_set_ascii_only(struct session *s, bool on)
@@ -403,7 +404,12 @@ bool session_ascii_only(const struct session *s)
 
 bool session_draw_utf8(const struct session *s)
 {
-	return s->utf8 && !s->ascii_only && s->charset_utf8;
+	return s->drawing != DRAWING_ASCII && !s->ascii_only && s->charset_utf8;
+}
+
+bool session_draw_braille(const struct session *s)
+{
+	return s->drawing == DRAWING_BRAILLE && session_draw_utf8(s);
 }
 
 void session_set_charset_utf8(struct session *s, bool on)

@@ -13,6 +13,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "../model/settings.h"
 #include "../physics/clmax.h"
 
 struct session;
@@ -138,15 +139,18 @@ bool session_bell(const struct session *s);
 void session_set_announce(struct session *s, double seconds);
 double session_announce(const struct session *s);
 
-/* The player's drawing setting: pictures with UTF-8 line characters
- * rather than ASCII. A face that cannot show UTF-8 (a hangar in a locale
- * that is not, or with --ascii) says so with session_set_ascii_only(); the
- * setting is kept, and session_draw_utf8() is what pictures follow. */
-void session_set_utf8(struct session *s, bool on);
-bool session_utf8(const struct session *s);
+/* The player's drawing setting: pictures in ASCII, with UTF-8 line
+ * characters, or those and the designer's views in braille. A face that
+ * cannot show UTF-8 (a hangar in a locale that is not, or with --ascii)
+ * says so with session_set_ascii_only(); the setting is kept, and
+ * session_draw_utf8() (UTF-8 or braille, where they can be shown) and
+ * session_draw_braille() are what pictures follow. */
+void session_set_drawing(struct session *s, enum drawing_style d);
+enum drawing_style session_drawing(const struct session *s);
 void session_set_ascii_only(struct session *s, bool on);
 bool session_ascii_only(const struct session *s);
 bool session_draw_utf8(const struct session *s);
+bool session_draw_braille(const struct session *s);
 
 /* Whether the face's terminal takes UTF-8 text (its locale's character
  * set; true until a face says otherwise). When it does not, every line

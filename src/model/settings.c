@@ -19,9 +19,27 @@
 struct settings settings_default(void)
 {
 	struct settings s = { .aviation_units = false, .speech = false,
-		.verbosity = VERBOSITY_NORMAL, .bell = false, .announce_s = 0.0 };
+		.verbosity = VERBOSITY_NORMAL, .bell = false, .announce_s = 0.0,
+		.drawing = DRAWING_ASCII };
 
 	return s;
+}
+
+static const char *const drawing_names[] = { "ascii", "utf8", "braille" };
+
+const char *drawing_style_name(enum drawing_style d)
+{
+	return d <= DRAWING_BRAILLE ? drawing_names[d] : drawing_names[0];
+}
+
+bool drawing_style_parse(const char *word, enum drawing_style *out)
+{
+	for (int i = DRAWING_ASCII; i <= DRAWING_BRAILLE; i++)
+		if (strcmp(word, drawing_names[i]) == 0) {
+			*out = (enum drawing_style)i;
+			return true;
+		}
+	return false;
 }
 
 bool settings_path(char *buf, size_t size)
@@ -97,13 +115,10 @@ static bool from_root(const cJSON *root, struct settings *out, char *err,
 			    "to %g s", SETTINGS_ANNOUNCE_MAX_S);
 		s.announce_s = an->valuedouble;
 	}
-	if (dr != NULL) {
-		if (!cJSON_IsString(dr) || (strcmp(dr->valuestring, "ascii") != 0 &&
-		    strcmp(dr->valuestring, "utf8") != 0))
-			return msg_fail(err, size, "drawing: must be \"ascii\" or "
-			    "\"utf8\"");
-		s.utf8_drawing = strcmp(dr->valuestring, "utf8") == 0;
-	}
+	if (dr != NULL && (!cJSON_IsString(dr) ||
+	    !drawing_style_parse(dr->valuestring, &s.drawing)))
+		return msg_fail(err, size, "drawing: must be \"ascii\", \"utf8\" "
+		    "or \"braille\"");
 	*out = s;
 	return true;
 }
@@ -169,7 +184,7 @@ bool settings_save(const char *path, const struct settings *s, char *err,
 	    FORMAT_NAME, SETTINGS_FORMAT_VERSION, s->aviation_units ?
 	    "aviation" : "metric", s->speech ? "true" : "false",
 	    levels[s->verbosity], s->bell ? "true" : "false", s->announce_s,
-	    s->utf8_drawing ? "utf8" : "ascii");
+	    drawing_style_name(s->drawing));
 
 	char dir[4096];
 	const char *slash = strrchr(path, '/');

@@ -18,6 +18,15 @@ enum settings_verbosity { VERBOSITY_BRIEF, VERBOSITY_NORMAL, VERBOSITY_FULL };
 
 #define SETTINGS_ANNOUNCE_MAX_S 600.0
 
+/* How pictures are drawn: plain ASCII, UTF-8 line characters, or those
+ * with the designer's views in braille dots (two by four to a cell). */
+enum drawing_style { DRAWING_ASCII, DRAWING_UTF8, DRAWING_BRAILLE };
+
+/* The style's name in the settings file and the drawing command ("ascii",
+ * "utf8", "braille"), and back (false for another word). */
+const char *drawing_style_name(enum drawing_style d);
+bool drawing_style_parse(const char *word, enum drawing_style *out);
+
 struct settings {
 	bool aviation_units;    /* ft, kt, lb, hp instead of m, m/s, kg, kW */
 	bool speech;            /* "metres per second" instead of "m/s" */
@@ -27,7 +36,7 @@ struct settings {
 	bool bell;              /* a bell at the stall warning and the end */
 	double announce_s;      /* a reading every so many seconds of a long
 	                         * wait; 0: none */
-	bool utf8_drawing;      /* line drawing characters in pictures */
+	enum drawing_style drawing;
 };
 
 /* The defaults: metric, symbols, normal verbosity, no bell, no

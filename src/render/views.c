@@ -481,6 +481,36 @@ const char *render_half_blocks(const struct grid *g, int y, char *buf,
 	return buf;
 }
 
+const char *render_braille(const struct grid *g, int y, char *buf,
+    size_t size)
+{
+	/* The dot of each place in a 2 x 4 cell (Unicode's braille block:
+	 * dots 1-3 and 7 down the left, 4-6 and 8 down the right). */
+	static const unsigned char dot[4][2] = { { 0x01, 0x08 },
+		{ 0x02, 0x10 }, { 0x04, 0x20 }, { 0x40, 0x80 } };
+	size_t n = 0;
+
+	for (int x = 0; 2 * x < g->w && n + 4 <= size; x++) {
+		unsigned bits = 0;
+		for (int dy = 0; dy < 4; dy++)
+			for (int dx = 0; dx < 2; dx++)
+				if (grid_get(g, 2 * x + dx, 4 * y + dy) != ' ')
+					bits |= dot[dy][dx];
+		if (bits == 0) {
+			buf[n++] = ' ';
+			continue;
+		}
+		/* U+2800 + bits in UTF-8. */
+		buf[n++] = (char)0xe2;
+		buf[n++] = (char)(0xa0 | bits >> 6);
+		buf[n++] = (char)(0x80 | (bits & 0x3f));
+	}
+	while (n > 0 && buf[n - 1] == ' ')
+		n--;
+	buf[n] = '\0';
+	return buf;
+}
+
 /* --- Describing ---------------------------------------------------------- */
 
 static void add(char *buf, size_t size, const char *fmt, ...)

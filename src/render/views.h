@@ -86,6 +86,12 @@ void render_airplane_camera(struct grid *g, const struct airplane_def *a,
 const char *render_half_blocks(const struct grid *g, int y, char *buf,
     size_t size);
 
+/* Row y of the drawing in g as braille cells, each of g's columns 2 x,
+ * 2 x + 1 by its rows 4 y to 4 y + 3 (a dot where a place holds
+ * anything; a cell with none a space). buf holds 3 w / 2 + 2 bytes. */
+const char *render_braille(const struct grid *g, int y, char *buf,
+    size_t size);
+
 /* The same in sentences, into buf (NUL-terminated, cut at size). */
 void describe_airplane(const struct airplane_def *a, enum view v,
     const struct view_marks *marks, char *buf, size_t size);

@@ -604,6 +604,35 @@ static void draw_about(struct designer *g, int y)
 	}
 }
 
+/* How the designer's views are drawn: in characters, or in cells split
+ * into sx x sy places (half blocks 1 x 2, braille 2 x 4), for the eye
+ * only (never with speech on). */
+struct dots {
+	int sx, sy;
+};
+
+static struct dots dots_of(const struct designer *g)
+{
+	if (session_speech(g->t->s) || !session_draw_utf8(g->t->s))
+		return (struct dots){ 1, 1 };
+	if (session_draw_braille(g->t->s))
+		return (struct dots){ 2, 4 };
+	return (struct dots){ 1, 2 };
+}
+
+/* Row y of a grid of places as the screen shows it. */
+static const char *dots_row(const struct designer *g, struct dots d,
+    const struct grid *grid, int y, char *buf, size_t size)
+{
+	if (d.sy == 4)
+		return render_braille(grid, y, buf, size);
+	if (d.sy == 2)
+		return render_half_blocks(grid, y, buf, size);
+	if (session_draw_utf8(g->t->s))
+		return grid_row_utf8(grid, y, buf, size);
+	return grid_row(grid, y, buf);
+}
+
 /* The part alone in grid g, as view v. */
 static void draw_part_view(struct designer *g, WINDOW *w, int y0, int x0,
     int rows, int cols, enum view v, const char *title)
@@ -614,6 +643,12 @@ static void draw_part_view(struct designer *g, WINDOW *w, int y0, int x0,
 	char err[256], *row;
 	struct grid *grid;
 	size_t row_size = (size_t)cols * 4 + 1;
+	struct dots dots = dots_of(g);
+	/* In places, a grid whose rows of drawing fill all but the last of
+	 * the view's rows; that last row is the scale, in characters. */
+	bool fine = dots.sy > 1;
+	int grid_cols = dots.sx * cols;
+	int grid_rows = fine ? dots.sy * (rows - 1) + 2 : rows;
 
 	mvwprintw(w, y0, x0, "%.*s", cols, title);
 	if (d == NULL || !design_to_airplane(d, &a, &map, err, sizeof err)) {
@@ -621,34 +656,32 @@ static void draw_part_view(struct designer *g, WINDOW *w, int y0, int x0,
 		return;
 	}
 	design_airplane_keep_part(&a, &map, design_find_part(d, g->id));
-	/* With UTF-8 drawing, half blocks: a grid of twice the rows, each
-	 * half a cell high, joined in pairs; its scale line stays text. */
-	bool half = session_draw_utf8(g->t->s) && !session_speech(g->t->s);
-	int grid_rows = half ? 2 * rows : rows;
 	/* Room for the part to grow by half before the scale moves. */
-	if (g->cam_cols[v] != cols || g->cam_rows[v] != grid_rows ||
-	    !view_camera_holds(&a, v, cols, grid_rows, &g->cams[v])) {
-		view_fit_camera(&a, v, cols, grid_rows, 0.66, half ? 1.0 : 0.0,
-		    &g->cams[v]);
-		g->cam_cols[v] = cols;
+	if (g->cam_cols[v] != grid_cols || g->cam_rows[v] != grid_rows ||
+	    !view_camera_holds(&a, v, grid_cols, grid_rows, &g->cams[v])) {
+		view_fit_camera(&a, v, grid_cols, grid_rows, 0.66,
+		    fine ? 2.0 * dots.sx / dots.sy : 0.0, &g->cams[v]);
+		g->cam_cols[v] = grid_cols;
 		g->cam_rows[v] = grid_rows;
 	}
-	grid = grid_create(cols, grid_rows);
+	grid = grid_create(grid_cols, grid_rows);
 	row = malloc(row_size);
 	render_airplane_camera(grid, &a, v, NULL, &g->cams[v]);
-	for (int y = 0; y < rows && row != NULL; y++) {
-		if (half && y < rows - 1)
-			render_half_blocks(grid, y, row, row_size);
-		else if (half)
-			grid_row(grid, grid_rows - 1, row);      /* the scale */
-		else if (session_draw_utf8(g->t->s))
-			grid_row_utf8(grid, y, row, row_size);
-		else
-			grid_row(grid, y, row);
-		mvwaddstr(w, y0 + 1 + y, x0, row);
+	for (int y = 0; y < rows - (fine ? 1 : 0) && row != NULL; y++)
+		mvwaddstr(w, y0 + 1 + y, x0, dots_row(g, dots, grid, y, row,
+		    row_size));
+	grid_free(grid);
+	if (fine && row != NULL) {
+		/* The scale, as the same camera draws it in characters. */
+		struct view_camera cam = g->cams[v];
+		cam.fixed_m_per_col *= dots.sx;
+		cam.cell_aspect = 0.0;
+		grid = grid_create(cols, rows);
+		render_airplane_camera(grid, &a, v, NULL, &cam);
+		mvwaddstr(w, y0 + rows, x0, grid_row(grid, rows - 1, row));
+		grid_free(grid);
 	}
 	free(row);
-	grid_free(grid);
 }
 
 /* The whole airplane's wing spanload, live, as `plot spanload` draws it
@@ -691,19 +724,15 @@ static void draw_section(struct designer *g, WINDOW *w, int y0, int x0,
 		return;
 	mvwprintw(w, y0, x0, "section NACA %s", sec.code);
 	{
-		/* Half blocks as the views have them: twice the rows. */
-		bool half = session_draw_utf8(g->t->s) && !session_speech(g->t->s);
+		/* In places as the views have them. */
+		struct dots dots = dots_of(g);
 		size_t row_size = (size_t)cols * 4 + 1;
-		grid = grid_create(cols, half ? 2 * rows : rows);
+		grid = grid_create(dots.sx * cols, dots.sy * rows);
 		row = malloc(row_size);
-		render_section_cells(grid, &sec, half ? 1.0 : 2.0);
-		for (int y = 0; y < rows && row != NULL; y++) {
-			if (half)
-				render_half_blocks(grid, y, row, row_size);
-			else
-				grid_row(grid, y, row);
-			mvwaddstr(w, y0 + 1 + y, x0, row);
-		}
+		render_section_cells(grid, &sec, 2.0 * dots.sx / dots.sy);
+		for (int y = 0; y < rows && row != NULL; y++)
+			mvwaddstr(w, y0 + 1 + y, x0, dots_row(g, dots, grid, y, row,
+			    row_size));
 	}
 	free(row);
 	grid_free(grid);

@@ -368,6 +368,19 @@ keys ':' 'open trainer' Enter
 wait_for "the trainer open" "hangar - Trainer"
 keys Down w
 wait_for "with drawing utf8 the designer's views are half blocks" "▄▄▄▄▄"
+# Braille: the same views in dots, two by four to a cell (U+2800 to
+# U+28FF), and no half block left; the scale bar still in letters.
+keys Escape ':' 'drawing braille' Enter
+wait_for "'drawing braille' said" "views in braille"
+keys w
+wait_for "with drawing braille the views are braille dots" "⣀⣀⣀⣀"
+wait_for "...the scale bar in letters" "|-*| [0-9.]* m"
+wait_gone "...and no half blocks" "▄▄▄"
+# Speech on: lines, neither dots nor half blocks.
+keys Escape ':' 'speech on' Enter w
+wait_for "the designer again, speech on" "Wing designer: wing"
+wait_gone "with speech on, no braille" "⣀⣀⣀"
+keys Escape ':' 'speech off' Enter
 stop_server
 
 # --- Faces -----------------------------------------------------------------

@@ -293,6 +293,13 @@ for env in "-u LC_ALL -u LC_CTYPE LANG=C" "LC_ALL=C" ${latin1_env:+"$latin1_env"
 	no_mojibake "$who: ...and the page is still plain ASCII"
 	keys Escape
 	wait_gone "$who: the page closes" "+- view top --*+"
+	keys ':' 'drawing braille' Enter Down w
+	wait_for "$who: 'drawing braille', then a designer" "Wing designer"
+	no_mojibake "$who: ...and its views are still plain ASCII"
+	keys Escape ':' 'view top' Enter
+	wait_for "$who: 'view top' again" "+- view top --*+"
+	keys Escape
+	wait_gone "$who: the page closes" "+- view top --*+"
 	quit_game "$who: q quits" q
 	given_back "$who: the terminal is restored"
 done
