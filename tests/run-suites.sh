@@ -119,13 +119,19 @@ for script in man install faults hostile sessions; do
 	fi
 done
 
-# The full-screen face, driven in tmux.
+# The full-screen face, driven in tmux; a script that says "# Locales:
+# both" a second time in the C locale, where the boxes are ASCII and
+# UTF-8 drawing cannot be shown.
 for script in "$here"/tui/*.sh; do
 	[ -e "$script" ] || continue
-	"$script" "$bin" >"$log" 2>&1
-	cat "$log"
-	passed=$((passed + $(grep -c '^\[       OK \] tui:' "$log")))
-	failed=$((failed + $(grep -c '^\[  FAILED  \] tui:' "$log")))
+	locales=C.UTF-8
+	grep -q '^# Locales: both$' "$script" && locales="C.UTF-8 C"
+	for locale in $locales; do
+		TUI_LOCALE=$locale "$script" "$bin" >"$log" 2>&1
+		cat "$log"
+		passed=$((passed + $(grep -c '^\[       OK \] tui:' "$log")))
+		failed=$((failed + $(grep -c '^\[  FAILED  \] tui:' "$log")))
+	done
 done
 
 echo "$passed passed, $failed failed"

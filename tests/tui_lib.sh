@@ -74,9 +74,23 @@ cleanup() { stop_server; rm -rf "$tmp"; }
 trap cleanup EXIT
 trap 'exit 1' HUP INT TERM
 
-ok() { echo "[       OK ] tui: $1"; }
+# The locale the games start in (TUI_LOCALE, UTF-8 unless told), and the
+# screen's box lines and blocks as they are drawn in it, for patterns
+# that hold in both: run-suites.sh runs the scripts that say "# Locales:
+# both" once in C.UTF-8 and once in C.
+tui_locale=${TUI_LOCALE:-C.UTF-8}
+case $tui_locale in
+*UTF-8 | *utf8)
+	utf8=1 H='─' V='│' TL='┌' TR='┐' BLOCK='█' in_locale=""
+	;;
+*)
+	utf8=0 H='-' V='|' TL='+' TR='+' BLOCK='#' in_locale=" [LC_ALL=$tui_locale]"
+	;;
+esac
+
+ok() { echo "[       OK ] tui: $1$in_locale"; }
 bad() {
-	echo "[  FAILED  ] tui: $1"
+	echo "[  FAILED  ] tui: $1$in_locale"
 	echo "    the screen was:"
 	t capture-pane -p -t game 2>/dev/null | sed 's/^/    | /'
 }
@@ -88,6 +102,20 @@ fi
 
 # screen_now: what the game's window shows (fails once the server is gone).
 screen_now() { t capture-pane -p -t game 2>/dev/null; }
+
+# no_mojibake NAME: only ASCII on the screen (no UTF-8 box lines, nothing
+# mis-decoded), and none of the "~T~B" curses writes for bytes it cannot
+# show in the locale (the game itself never writes a '~').
+no_mojibake() {
+	screen_now >"$tmp/screen"
+	n=$(LC_ALL=C tr -d '\n -~' <"$tmp/screen" | wc -c)
+	m=$(LC_ALL=C grep -c '~[@-_]' "$tmp/screen")
+	if [ "$n" -eq 0 ] && [ "$m" -eq 0 ]; then
+		ok "$1"
+	else
+		bad "$1 ($n bytes that are not ASCII, $m lines with curses' ~X for bytes it cannot show)"
+	fi
+}
 
 # screen_until yes|no PATTERN: polls the screen until it shows PATTERN
 # (yes) or does not (no); false after wait_s seconds, or at once when it
@@ -176,7 +204,7 @@ start() {
 	mkdir -p "$tmp/home"
 	t -f /dev/null new-session -d -s game -x 80 -y 24 \
 	    "env XDG_CONFIG_HOME=$tmp/home/c XDG_DATA_HOME=$tmp/home/d \
-	    XDG_STATE_HOME=$tmp/home/s ${GAME_ENV:-} TERM=${TERM_FOR_TEST:-xterm-256color} LC_ALL=\${RBT_LOCALE:-C.UTF-8} $bin $*; \
+	    XDG_STATE_HOME=$tmp/home/s ${GAME_ENV:-} TERM=${TERM_FOR_TEST:-xterm-256color} LC_ALL=\${RBT_LOCALE:-$tui_locale} $bin $*; \
 	    echo \"rbt ended: \$?\"; sleep 600"
 	t set-option -t game status off >/dev/null
 }

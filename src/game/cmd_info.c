@@ -314,7 +314,7 @@ enum cmd_status cmd_drawing(struct session *s, const struct cmd_call *c)
 		session_set_drawing(s, d);
 	}
 	session_printf(s, "Pictures are drawn with %s.", said[d]);
-	if (d != DRAWING_ASCII && session_ascii_only(s))
+	if (d != DRAWING_ASCII && !session_draw_utf8(s))
 		session_printf(s, "Here they stay in ASCII all the same: this "
 		    "terminal's locale is not UTF-8, or --ascii was asked for. The "
 		    "setting holds where UTF-8 can be shown.");

@@ -4,6 +4,7 @@
 # that pitches away into the stall.
 #
 # Usage: tests/tui/flight.sh PATH/TO/rbt
+# Locales: both
 bin=$1
 . "$(dirname "$0")/../tui_lib.sh"
 
@@ -21,7 +22,7 @@ keys t Down
 wait_for "Down pulls it a notch" "pulled 1 of 5 notches"
 t resize-window -t game -x 100 -y 30
 wait_for "a resize lays the tag out again, the notch still pulled" \
-    "^│ *pulled 1 of 5 notches *│$"
+    "^$V *pulled 1 of 5 notches *$V\$"
 t resize-window -t game -x 80 -y 24
 wait_for "...and back at 80x24" "pulled 1 of 5 notches"
 keys Down Down Down Down

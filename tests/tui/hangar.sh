@@ -6,13 +6,19 @@
 # Usage: tests/tui/hangar.sh PATH/TO/rbt
 # It waits for what it expects (up to a minute each) rather than sleeping a
 # fixed time, so a slow machine is slower, not wrong.
+# Locales: both
 bin=$1
 . "$(dirname "$0")/../tui_lib.sh"
 
 # --- A session in the hangar ------------------------------------------------
 start
 wait_for "the hangar opens" "Remove Before Takeoff - hangar"
-wait_for "in a UTF-8 locale the boxes are UTF-8 lines" "^┌> Parts ─"
+if [ "$utf8" = 1 ]; then
+	wait_for "in a UTF-8 locale the boxes are UTF-8 lines" "^┌> Parts ─"
+else
+	wait_for "in the C locale the boxes are ASCII" "^+> Parts ---"
+	no_mojibake "...and nothing else on the screen is past ASCII"
+fi
 wait_for "the help bar names the keys" "? keys  q quit"
 keys ':'
 wait_for "':' opens the command line" "^rbt>"
@@ -31,10 +37,10 @@ wait_for "the change is said" "static margin 28.7 % MAC, stall"
 wait_for "the title says it is not saved" "Trainer (not saved)"
 keys D
 wait_for "D puts the file's value under each figure that differs" \
-    "│  saved        23.5 % MAC   │$"
+    "$V  saved        23.5 % MAC   $V\$"
 wait_for "...and names what it compares with" "Figures, and saved"
 keys D
-wait_for "D again: the figures alone" "┌ Figures ─"
+wait_for "D again: the figures alone" "$TL Figures $H"
 keys u
 wait_for "u undoes it" "static margin 23.5 % MAC"
 
@@ -44,11 +50,11 @@ wait_for "Tab moves the focus to the figures" "> Figures"
 keys Down Down Down Down Down Down Down Enter
 wait_for "Enter on a figure asks why" "Why the stall speed is [0-9]"
 keys Escape
-wait_gone "Esc closes the page" "─ why stall ─"
+wait_gone "Esc closes the page" "$H why stall $H"
 
 keys B
 wait_for "B shows the selected figure in big digits" "stall speed (m/s)"
-wait_for "...drawn in blocks" "│ ███"
+wait_for "...drawn in blocks" "$V $BLOCK$BLOCK$BLOCK"
 keys B
 wait_gone "B again makes it small" "stall speed (m/s)"
 keys p
@@ -59,9 +65,9 @@ wait_gone "and Esc closes it" "plot polar --width"
 keys ':'
 wait_for "a command line for a section's polar" "^rbt>"
 keys 'plot section 2412' Enter
-wait_for "plot section draws to fit the page, not the text mode's 78" "c_d  *[0-9.]*│$"
+wait_for "plot section draws to fit the page, not the text mode's 78" "c_d  *[0-9.]*$V\$"
 keys Escape
-wait_gone "and Esc closes it" "─ plot section 2412 ─"
+wait_gone "and Esc closes it" "$H plot section 2412 $H"
 
 keys '?'
 wait_for "? lists every key" "The keys (the text mode's 'keys'"
@@ -84,33 +90,33 @@ keys Tab Tab
 wait_for "back in the parts" "> Parts"
 keys a
 wait_for "a opens the catalog's grid" "The catalog: 33 parts"
-wait_for "with a card about the highlighted part" "the part ─"
-wait_for "the first is highlighted and on the card" "│ Four-seat cabin fuselage *│"
+wait_for "with a card about the highlighted part" "the part $H"
+wait_for "the first is highlighted and on the card" "$V Four-seat cabin fuselage *$V"
 wait_for "at 80 columns the names take two columns, the card under them" \
     "> Four-seat cabin fuselage  *Slim glider fuselage"
 keys Right
-wait_for "the card follows the cursor" "│ Slim glider fuselage *│"
+wait_for "the card follows the cursor" "$V Slim glider fuselage *$V"
 keys Enter
 wait_for "Enter pins the card" "pinned (Enter unpins)"
 keys Left Down
 wait_for "a pinned card stays on its part" "> Pressurised small-jet fuselage"
-wait_for "...still the pinned one" "│ Slim glider fuselage *│"
+wait_for "...still the pinned one" "$V Slim glider fuselage *$V"
 wait_for "...and beside it the part looked at, compared with it" \
     "630.0 kg heavier than pinned"
 t resize-window -t game -x 110 -y 30
 wait_for "a resize lays the grid out again, the highlight where it was" \
     "> Pressurised small-jet fuselage"
-wait_for "...the pinned card still there" "│ Slim glider fuselage *│"
+wait_for "...the pinned card still there" "$V Slim glider fuselage *$V"
 t resize-window -t game -x 60 -y 20
 wait_for "too small, the catalog waits" "the catalog waits"
 t resize-window -t game -x 80 -y 24
-wait_for "back at 80x24, the card still pinned" "│ Slim glider fuselage *│"
+wait_for "back at 80x24, the card still pinned" "$V Slim glider fuselage *$V"
 keys Enter
 wait_for "Enter again unpins it, and it follows again" \
-    "│ Pressurised small-jet fuselage *│"
+    "$V Pressurised small-jet fuselage *$V"
 keys_times 8 Down
 keys Right
-wait_for "the grid scrolls to the tanks" "│ Small fuel tank, 60 litres *│"
+wait_for "the grid scrolls to the tanks" "$V Small fuel tank, 60 litres *$V"
 keys a
 wait_for "a adds the highlighted part" "Added Small fuel tank, 60 litres as 'tank'"
 wait_for "and the hangar selects it" "> tank  "
@@ -260,7 +266,7 @@ wait_for "a small screen says what it needs" "needs 80x24, have 60x20"
 wait_for "...and that the page waits" "the page waits: make the window larger"
 # page_width NAME COLUMNS: the open page's top line is that wide.
 top_line_is() {
-	n=$(screen_now | sed -n '/^┌┌─ The keys.*┐┐$/p' |
+	n=$(screen_now | sed -n "/^$TL$TL$H The keys.*$TR$TR\$/p" |
 	    tr -d '\n' | LC_ALL=C.UTF-8 wc -m)
 	[ "$n" = "$1" ]
 }
@@ -367,19 +373,31 @@ keys ':' 'drawing utf8' Enter
 keys ':' 'open trainer' Enter
 wait_for "the trainer open" "hangar - Trainer"
 keys Down w
-wait_for "with drawing utf8 the designer's views are half blocks" "▄▄▄▄▄"
-# Braille: the same views in dots, two by four to a cell (U+2800 to
-# U+28FF), and no half block left; the scale bar still in letters.
-keys Escape ':' 'drawing braille' Enter
-wait_for "'drawing braille' said" "views in braille"
-keys w
-wait_for "with drawing braille the views are braille dots" "⣀⣀⣀⣀"
-wait_for "...the scale bar in letters" "|-*| [0-9.]* m"
-wait_gone "...and no half blocks" "▄▄▄"
-# Speech on: lines, neither dots nor half blocks.
-keys Escape ':' 'speech on' Enter w
-wait_for "the designer again, speech on" "Wing designer: wing"
-wait_gone "with speech on, no braille" "⣀⣀⣀"
+if [ "$utf8" = 1 ]; then
+	wait_for "with drawing utf8 the designer's views are half blocks" "▄▄▄▄▄"
+	# Braille: the same views in dots, two by four to a cell (U+2800 to
+	# U+28FF), and no half block left; the scale bar still in letters.
+	keys Escape ':' 'drawing braille' Enter
+	wait_for "'drawing braille' said" "views in braille"
+	keys w
+	wait_for "with drawing braille the views are braille dots" "⣀⣀⣀⣀"
+	wait_for "...the scale bar in letters" "|-*| [0-9.]* m"
+	wait_gone "...and no half blocks" "▄▄▄"
+	# Speech on: lines, neither dots nor half blocks.
+	keys Escape ':' 'speech on' Enter w
+	wait_for "the designer again, speech on" "Wing designer: wing"
+	wait_gone "with speech on, no braille" "⣀⣀⣀"
+else
+	# A terminal that cannot show them: lines in ASCII, the setting kept.
+	wait_for "the designer, drawing utf8" "Wing designer: wing"
+	wait_for "...its views in ASCII lines" "|--*| [0-9.]* m"
+	no_mojibake "...and nothing past ASCII"
+	keys Escape ':' 'drawing braille' Enter o
+	wait_for "'drawing braille' says it cannot here" "stay in ASCII all the same"
+	keys Escape w
+	wait_for "the designer, drawing braille" "Wing designer: wing"
+	no_mojibake "...still nothing past ASCII"
+fi
 keys Escape ':' 'speech off' Enter
 stop_server
 

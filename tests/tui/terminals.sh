@@ -84,20 +84,6 @@ given_back() {
 	fi
 }
 
-# no_mojibake NAME: only ASCII on the screen (no UTF-8 box lines, nothing
-# mis-decoded), and none of the "~T~B" curses writes for bytes it cannot
-# show in the locale (the game itself never writes a '~').
-no_mojibake() {
-	screen_now >"$tmp/screen"
-	n=$(LC_ALL=C tr -d '\n -~' <"$tmp/screen" | wc -c)
-	m=$(LC_ALL=C grep -c '~[@-_]' "$tmp/screen")
-	if [ "$n" -eq 0 ] && [ "$m" -eq 0 ]; then
-		ok "$1"
-	else
-		bad "$1 ($n bytes that are not ASCII, $m lines with curses' ~X for bytes it cannot show)"
-	fi
-}
-
 # Columns counted as characters whatever the locale: a UTF-8 sequence is
 # one '#'.
 asciify() { LC_ALL=C tr -d '\200-\277' | LC_ALL=C tr '\300-\377' '#'; }
