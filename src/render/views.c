@@ -739,8 +739,12 @@ void render_section_cells(struct grid *g, const struct naca_section *s,
 	for (int i = 0; i < 121; i++) {
 		int x = (int)lround(pts[i].x * scale);
 		int y = mid - (int)lround(pts[i].y * scale / cell_aspect);
+		/* The character by the outline's own slope, not by the cells'
+		 * rounding: a step of a row along a flat top is still '-'. */
 		if (i > 0)
-			grid_line(g, lx, ly, x, y, slope_char(x - lx, y - ly));
+			grid_line(g, lx, ly, x, y, slope_char((int)lround(1e3 *
+			    (pts[i].x - pts[i - 1].x) * scale), (int)lround(-1e3 *
+			    (pts[i].y - pts[i - 1].y) * scale / cell_aspect)));
 		lx = x;
 		ly = y;
 	}

@@ -45,23 +45,25 @@ static void draw_card(struct tui *t, WINDOW *w, const struct catalog_entry *e,
 	/* The catalog's words, shown by the rule for text from outside. */
 	char *name = tui_shown_dup(t, e->name);
 	char *about = tui_shown_dup(t, e->description);
-	const char *p;
 
 	werase(w);
 	tui_box(t, w);
-	mvwprintw(w, 0, 2, " %s ", title);
-	wattron(w, A_BOLD);
-	for (p = name; *p != '\0' && y < h - 1; y++) {
-		int cut = tui_wrap(p, inner);
-		mvwprintw(w, y, 2, "%.*s", cut, p);
-		for (p += cut; *p == ' '; p++)
-			;
+	{
+		char shown[96];
+		snprintf(shown, sizeof shown, " %s ", title);
+		tui_cell(t, w, 0, 2, inner, shown);
 	}
+	wattron(w, A_BOLD);
+	y += tui_paragraph(t, w, y, 2, inner, h - 1 - y, name, NULL);
 	wattroff(w, A_BOLD);
 	report_format_cell(t->s, mass, Q_MASS, value, sizeof value);
 	if (y < h - 1)
-		mvwprintw(w, y++, 2, "%s, %s", catalog_category_name(e->category),
-		    value);
+	{
+		char line[96];
+		snprintf(line, sizeof line, "%s, %s",
+		    catalog_category_name(e->category), value);
+		tui_cell(t, w, y++, 2, inner, line);
+	}
 	if (against != NULL && y < h - 1) {
 		double by = mass - entry_mass(against);
 		char diff[48], line[96];
@@ -74,32 +76,37 @@ static void draw_card(struct tui *t, WINDOW *w, const struct catalog_entry *e,
 		tui_cell(t, w, y++, 2, inner, line);
 	}
 	y++;
-	for (p = about; *p != '\0' && y < h - 1; y++) {
-		int cut = tui_wrap(p, inner);
-		mvwprintw(w, y, 2, "%.*s", cut, p);
-		for (p += cut; *p == ' '; p++)
-			;
+	if (y < h - 1) {
+		char more[96];
+		snprintf(more, sizeof more, "... ('part %s')", e->id);
+		tui_paragraph(t, w, y, 2, inner, h - 1 - y, about, more);
 	}
-	mvwprintw(w, h - 1, 2, " id %s ", e->id);
+	{
+		char id[96];
+		snprintf(id, sizeof id, " id %s ", e->id);
+		tui_cell(t, w, h - 1, 2, inner, id);
+	}
 	free(name);
 	free(about);
 }
 
 static void draw_frame(struct tui *t, WINDOW *w, int n, int shown)
 {
-	char bar[512] = "";
+	char bar[512] = "", title[96];
 	size_t count;
 	const struct key_binding *k = key_bindings(&count);
 
 	werase(w);
 	tui_box(t, w);
-	mvwprintw(w, 0, 2, " The catalog: %d parts%s ", n, shown < n ?
+	snprintf(title, sizeof title, " The catalog: %d parts%s ", n, shown < n ?
 	    ", Up and Down scroll" : "");
+	tui_cell(t, w, 0, 2, getmaxx(w) - 4, title);
 	for (size_t i = 0; i < count; i++)
 		if (k[i].area == AREA_CATALOG && k[i].bar != NULL)
 			snprintf(bar + strlen(bar), sizeof bar - strlen(bar), "%s%s %s",
 			    bar[0] ? "  " : " ", k[i].key, k[i].bar);
-	mvwprintw(w, getmaxy(w) - 1, 2, "%s ", bar);
+	strncat(bar, " ", sizeof bar - strlen(bar) - 1);
+	tui_cell(t, w, getmaxy(w) - 1, 2, getmaxx(w) - 4, bar);
 }
 
 /* Runs the grid until the player adds a part or goes back. */

@@ -584,23 +584,11 @@ static void draw_about(struct designer *g, int y)
 	 * is said there); what does not fit ends at a word with where the
 	 * whole of it is said. */
 	{
-		const char *p = text;
-		int rows = effect[0] != '\0' ? ABOUT_ROWS - 1 : ABOUT_ROWS;
-		for (int row = 1; row <= rows && *p != '\0'; row++) {
-			int cut = tui_wrap(p, LEFT_W - 2);
-			if (row == rows && p[cut] != '\0') {
-				char more[64];
-				snprintf(more, sizeof more, "... ('show %.20s %.24s')",
-				    g->id, r->param != NULL ? r->param->key : r->word);
-				cut = tui_wrap(p, LEFT_W - 2 - tui_width(more));
-				mvwaddnstr(g->win, y + row, 1, p, cut);
-				waddstr(g->win, more);
-				break;
-			}
-			mvwaddnstr(g->win, y + row, 1, p, cut);
-			for (p += cut; *p == ' '; p++)
-				;
-		}
+		char more[64];
+		snprintf(more, sizeof more, "... ('show %.20s %.24s')", g->id,
+		    r->param != NULL ? r->param->key : r->word);
+		tui_paragraph(g->t, g->win, y + 1, 1, LEFT_W - 2, effect[0] != '\0' ?
+		    ABOUT_ROWS - 1 : ABOUT_ROWS, text, more);
 	}
 }
 
@@ -650,9 +638,9 @@ static void draw_part_view(struct designer *g, WINDOW *w, int y0, int x0,
 	int grid_cols = dots.sx * cols;
 	int grid_rows = fine ? dots.sy * (rows - 1) + 2 : rows;
 
-	mvwprintw(w, y0, x0, "%.*s", cols, title);
+	tui_cell(g->t, w, y0, x0, cols, title);
 	if (d == NULL || !design_to_airplane(d, &a, &map, err, sizeof err)) {
-		mvwaddnstr(w, y0 + 1, x0, "(not an airplane yet)", cols);
+		tui_cell(g->t, w, y0 + 1, x0, cols, "(not an airplane yet)");
 		return;
 	}
 	design_airplane_keep_part(&a, &map, design_find_part(d, g->id));
@@ -722,7 +710,11 @@ static void draw_section(struct designer *g, WINDOW *w, int y0, int x0,
 	if (p == NULL || airfoil_parse_naca(panel_of(g, p)->naca, &sec) !=
 	    PHYS_OK)
 		return;
-	mvwprintw(w, y0, x0, "section NACA %s", sec.code);
+	{
+		char title[48];
+		snprintf(title, sizeof title, "section NACA %s", sec.code);
+		tui_cell(g->t, w, y0, x0, cols, title);
+	}
 	{
 		/* In places as the views have them. */
 		struct dots dots = dots_of(g);
@@ -807,7 +799,7 @@ static void draw_figures(struct designer *g, int top, int bottom)
 		/* Why there are none: it may name a part. */
 		char shown[sizeof why * 9];
 		tui_shown(g->t, why, shown, sizeof shown);
-		mvwaddnstr(g->win, top, 2, shown, tui_fit(shown, LEFT_W - 3));
+		tui_cell(g->t, g->win, top, 2, LEFT_W - 3, shown);
 	}
 	/* Two columns of figures, each with its cue in words. */
 	for (int i = 0; i < n; i++) {
@@ -841,7 +833,7 @@ static void draw(struct designer *g)
 	snprintf(title, sizeof title, " %s designer: %s%s%s ", p == NULL ? "Part" :
 	    p->type == PART_FUSELAGE ? "Fuselage" : g->surface ? "Wing" : "Part",
 	    g->id, panel, g->n_done > 0 ? " (changed)" : "");
-	mvwaddnstr(g->win, 0, 2, title, tui_fit(title, w - 4));
+	tui_cell(t, g->win, 0, 2, w - 4, title);
 	if (t->ascii)
 		mvwvline(g->win, 1, LEFT_W, '|', h - 4);
 	else
@@ -872,15 +864,9 @@ static void draw(struct designer *g)
 		wattron(g->win, COLOR_PAIR(COL_TROUBLE));
 	{
 		char said[sizeof g->said + 4];
-		const char *rest = said;
-		int cut;
 		snprintf(said, sizeof said, "%s%s", g->said_error ? "! " : "",
 		    g->said);
-		cut = tui_wrap(rest, w - 3);
-		mvwaddnstr(g->win, h - 3, 2, rest, cut);
-		for (rest += cut; *rest == ' '; rest++)
-			;
-		tui_cell(t, g->win, h - 2, 2, w - 3, rest);
+		tui_paragraph(t, g->win, h - 3, 2, w - 3, 2, said, NULL);
 	}
 	if (g->said_error && t->colour)
 		wattroff(g->win, COLOR_PAIR(COL_TROUBLE));

@@ -516,12 +516,13 @@ static void draw_flight(struct flight_ui *f, const struct flight_run *r)
 	{
 		/* The design's name cut to the room the rest of the title
 		 * leaves. */
-		char rest[96], name[TUI_SHOWN_NAME_SIZE], cut[sizeof name];
+		char rest[96], name[TUI_SHOWN_NAME_SIZE], title[sizeof name + 16];
 		snprintf(rest, sizeof rest, "  %.1f s  warp %gx  %s ", r->sim.s.t_s,
 		    r->warp, state);
-		tui_cut(tui_shown(t, r->design.name, name, sizeof name), t->w - 4 -
-		    9 - (int)strlen(rest), cut, sizeof cut);
-		mvwprintw(f->win, 0, 2, " Flight: %s%s", cut, rest);
+		snprintf(title, sizeof title, " Flight: %s", tui_shown(t,
+		    r->design.name, name, sizeof name));
+		mvwaddstr(f->win, 0, 2 + tui_cell(t, f->win, 0, 2, t->w - 4 -
+		    (int)strlen(rest), title), rest);
 	}
 	draw_gauges(f, r);
 	{
@@ -566,7 +567,7 @@ static void draw_flight(struct flight_ui *f, const struct flight_run *r)
 		    strlen(bar_text) + strlen(item) < sizeof bar_text)
 			strcat(bar_text, item);
 	}
-	mvwaddnstr(f->win, t->h - 2, 1, bar_text, tui_fit(bar_text, t->w - 2));
+	tui_cell(t, f->win, t->h - 2, 1, t->w - 2, bar_text);
 	/* The cursor on the newest line of what happened. */
 	wmove(f->win, newest, 2);
 	wnoutrefresh(f->win);

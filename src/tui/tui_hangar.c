@@ -80,24 +80,27 @@ void tui_box(const struct tui *t, WINDOW *w)
 }
 
 /* A pane's frame with its title; the focused one is marked with '>'. */
-static void frame(const struct tui *t, WINDOW *w, const char *title,
+static void frame(struct tui *t, WINDOW *w, const char *title,
     bool focused)
 {
+	char shown[160];
+
 	tui_box(t, w);
 	if (focused)
 		wattron(w, A_BOLD);
-	mvwprintw(w, 0, 1, "%s%s ", focused ? "> " : " ", title);
+	snprintf(shown, sizeof shown, "%s%s ", focused ? "> " : " ", title);
+	tui_cell(t, w, 0, 1, getmaxx(w) - 2, shown);
 	if (focused)
 		wattroff(w, A_BOLD);
 }
 
 /* A one-row window as a band in reverse video holding text. */
-static void draw_band(const struct tui *t, WINDOW *w, const char *text)
+static void draw_band(struct tui *t, WINDOW *w, const char *text)
 {
 	werase(w);
 	wattron(w, A_REVERSE);
 	mvwhline(w, 0, 0, ' ', t->w);
-	mvwaddnstr(w, 0, 0, text, tui_fit(text, t->w));
+	tui_cell(t, w, 0, 0, t->w, text);
 	wattroff(w, A_REVERSE);
 	wnoutrefresh(w);
 }
@@ -206,13 +209,7 @@ static void draw_drawing(struct tui *t)
 		if (d != NULL) {
 			/* Why, wrapped in the pane: it may name a part. */
 			char *why = tui_shown_dup(t, err);
-			const char *p = why;
-			for (int y = 2; *p != '\0' && y <= h; y++) {
-				int cut = tui_wrap(p, w - 2);
-				mvwaddnstr(t->drawing, y, 2, p, cut);
-				for (p += cut; *p == ' '; p++)
-					;
-			}
+			tui_paragraph(t, t->drawing, 2, 2, w - 2, h - 1, why, NULL);
 			free(why);
 		}
 		wnoutrefresh(t->drawing);
@@ -438,13 +435,8 @@ static void draw_figures(struct tui *t)
 	if (t->n_figs == 0) {
 		/* Why there are none, wrapped at words in the pane's rows. */
 		char why[sizeof t->figs_why * 9];
-		const char *p = tui_shown(t, t->figs_why, why, sizeof why);
-		for (int y = 1; *p != '\0' && y <= rows; y++) {
-			int cut = tui_wrap(p, FIGURES_W - 4);
-			mvwaddnstr(t->figures, y, 2, p, cut);
-			for (p += cut; *p == ' '; p++)
-				;
-		}
+		tui_paragraph(t, t->figures, 1, 2, FIGURES_W - 4, rows,
+		    tui_shown(t, t->figs_why, why, sizeof why), NULL);
 	}
 	for (int i = 0, y = 1 - figures_top(t, rows); i < t->n_figs && y <= rows;
 	    i++) {
@@ -544,14 +536,13 @@ static void draw_line(struct tui *t)
 {
 	const struct mission *m = session_mission(t->s);
 	char state[TUI_SHOWN_NAME_SIZE + 96], next[TUI_SHOWN_NAME_SIZE];
-	char title[TUI_SHOWN_NAME_SIZE], cut[sizeof title], line[sizeof title +
-	    sizeof state];
+	char title[TUI_SHOWN_NAME_SIZE], line[sizeof title + 16];
 	int room;
 
 	werase(t->line);
 	if (m == NULL) {
-		mvwaddnstr(t->line, 0, 0, "No mission: ':mission list' lists them.",
-		    t->w);
+		tui_cell(t, t->line, 0, 0, t->w,
+		    "No mission: ':mission list' lists them.");
 		wnoutrefresh(t->line);
 		return;
 	}
@@ -571,9 +562,14 @@ static void draw_line(struct tui *t)
 	room = t->w - 8 - tui_width(state);
 	if (room < 12)
 		room = 12;
-	snprintf(line, sizeof line, "Mission %s%s", tui_cut(tui_shown(t,
-	    m->title, title, sizeof title), room, cut, sizeof cut), state);
-	mvwaddnstr(t->line, 0, 0, line, tui_fit(line, t->w));
+	/* The title gives way to the mission's id where both do not fit. */
+	snprintf(line, sizeof line, "Mission %s", tui_shown(t, m->title, title,
+	    sizeof title));
+	if (tui_width(line) > 8 + room)
+		snprintf(line, sizeof line, "Mission %s", tui_shown(t, m->id, title,
+		    sizeof title));
+	room = tui_cell(t, t->line, 0, 0, 8 + room, line);
+	tui_cell(t, t->line, 0, room, t->w - room, state);
 	wnoutrefresh(t->line);
 }
 

@@ -199,6 +199,15 @@ const char *tui_cut(const char *text, int cols, char *out, size_t size);
 int tui_cell(struct tui *t, WINDOW *w, int y, int x, int width,
     const char *text);
 
+/* Draws text in w from (y, x) wrapped at words within width columns, on
+ * at most rows rows: the one way a paragraph is drawn where it may not
+ * fit. When it does not, the last row ends at a word with more (where the
+ * whole of it is said, "... ('part ID')"); with more NULL, what is left is
+ * drawn there by tui_cell(), so a cut is made by its rule and noted. The
+ * rows it took. */
+int tui_paragraph(struct tui *t, WINDOW *w, int y, int x, int width,
+    int rows, const char *text, const char *more);
+
 /* How much of text (bytes) fits a row of width columns, broken at a space
  * when one is in the second half. */
 int tui_wrap(const char *text, int width);

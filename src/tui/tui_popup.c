@@ -177,6 +177,35 @@ int tui_cell(struct tui *t, WINDOW *w, int y, int x, int width,
 	return tui_width(drawn) < width ? tui_width(drawn) : width;
 }
 
+int tui_paragraph(struct tui *t, WINDOW *w, int y, int x, int width,
+    int rows, const char *text, const char *more)
+{
+	int used = 0;
+
+	for (const char *p = text; *p != '\0' && used < rows; used++) {
+		int cut;
+		if (used < rows - 1 || tui_width(p) <= width || more == NULL ||
+		    tui_width(more) >= width) {
+			if (used == rows - 1) {
+				tui_cell(t, w, y + used, x, width, p);
+				return used + 1;
+			}
+			cut = tui_wrap(p, width);
+		} else {
+			/* The last row: what fits at a word, then where the whole
+			 * of it is. */
+			cut = tui_wrap(p, width - tui_width(more));
+			mvwaddnstr(w, y + used, x, p, cut);
+			waddstr(w, more);
+			return used + 1;
+		}
+		mvwaddnstr(w, y + used, x, p, cut);
+		for (p += cut; *p == ' '; p++)
+			;
+	}
+	return used;
+}
+
 int tui_wrap(const char *text, int width)
 {
 	int fit = tui_fit(text, width);
