@@ -74,6 +74,11 @@ check "export for AVL" 0 "^  geometry *$tmp/t.avl" "" -- export avl trainer \
     --to "$tmp/t"
 check "export for XFLR5" 0 "^  plane *$tmp/t.xml" "" -- export xflr5 trainer \
     --to "$tmp/t"
+check "...which says what XFLR5's file leaves out" 0 \
+    "^  left out *the fuselage's shape.*the flaps, ailerons, elevator and rudder" \
+    "" -- export xflr5 trainer --to "$tmp/t2"
+check "...and AVL's" 0 "^  left out *the fuselage's shape (AVL's" "" -- \
+    export avl trainer --to "$tmp/t3"
 check "sensitivity of a starter" 0 "wing, panel 1 root chord *a step up, +0.1 m" \
     "" -- sensitivity trainer stall_speed_m_s
 check "sensitivity as JSON" 0 '"per_unit":' "" -- sensitivity sailplane --json

@@ -192,6 +192,35 @@ static bool write_xflr5(struct session *s, const struct design *d,
 	return write_sections(s, base, &codes, r);
 }
 
+/* What the file leaves out that rbt's figures hold, in words, into buf
+ * ("" for nothing). */
+static void left_out(const struct design *d, bool avl, char *buf,
+    size_t size)
+{
+	bool body = false;
+	size_t n = 0;
+
+	buf[0] = '\0';
+	for (int i = 0; i < d->n_parts; i++)
+		body = body || d->parts[i].type == PART_FUSELAGE;
+	if (body)
+		n += (size_t)snprintf(buf, size, "%s", avl ? "the fuselage's shape "
+		    "(AVL's surfaces are the lifting ones; its mass is in the mass "
+		    "file)" : "the fuselage's shape (a point mass at its centre of "
+		    "mass)");
+	if (avl)
+		return;
+	if (n < size)
+		n += (size_t)snprintf(buf + n, size - n, "%sthe flaps, ailerons, "
+		    "elevator and rudder (XFLR5 takes them from flapped foils)",
+		    n > 0 ? "; " : "");
+	for (int i = 0; i < d->n_parts && n < size; i++)
+		if (d->parts[i].asymmetric)
+			n += (size_t)snprintf(buf + n, size - n, "; the left side of "
+			    "%s (XFLR5's wings are symmetric: it is written by its "
+			    "right)", d->parts[i].id);
+}
+
 enum cmd_status cmd_export(struct session *s, const struct cmd_call *c)
 {
 	static struct design file;
@@ -262,5 +291,11 @@ enum cmd_status cmd_export(struct session *s, const struct cmd_call *c)
 	report_value(r, "neutral_point_surfaces_x_m", "rbt's neutral point of the "
 	    "surfaces alone, to set beside theirs", f.stability.x_np_surfaces_m,
 	    Q_LENGTH);
+	{
+		char what[1024];
+		left_out(d, avl, what, sizeof what);
+		if (what[0] != '\0')
+			report_string(r, "left_out", "left out", what);
+	}
 	return report_end(r);
 }
