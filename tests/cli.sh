@@ -79,6 +79,8 @@ check "...which says what XFLR5's file leaves out" 0 \
     "" -- export xflr5 trainer --to "$tmp/t2"
 check "...and AVL's" 0 "^  left out *the fuselage's shape (AVL's" "" -- \
     export avl trainer --to "$tmp/t3"
+check "export as JSON" 0 '"geometry":.*t4.avl' "" -- export avl trainer \
+    --to "$tmp/t4" --json
 check "sensitivity of a starter" 0 "wing, panel 1 root chord *a step up, +0.1 m" \
     "" -- sensitivity trainer stall_speed_m_s
 check "sensitivity as JSON" 0 '"per_unit":' "" -- sensitivity sailplane --json
