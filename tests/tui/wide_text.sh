@@ -180,11 +180,13 @@ keys ':' 'mission start wide' Enter
 wait_for "a mission over unsaved work warns first" \
     "has changes that are not saved"
 keys ':' 'mission start wide' Enter
-wait_for "a mission with a long wide title" "Mission A長い題名"
+wait_for "a mission with a long wide title" "Mission wide"
 keys Escape
 wait_gone "its briefing's page closes" "Esc closes"
-wait_for "its line: the title cut at a character, the state whole" \
-    "^Mission A長い題名.*\.\.\.: 0 of 3 met, not yet '滑空比' ('m' says)$"
+# Its title does not fit beside the state: the mission's id takes its
+# place, not a title cut short.
+wait_for "its line: the mission's id for the title, the state whole" \
+    "^Mission wide: 0 of 3 met, not yet '滑空比' ('m' says)$"
 hangar_shape "the hangar on the wide mission"
 # Typed or pasted: a hidden character on the command line is shown too.
 printf 'why \342\200\256abc' >"$tmp/rlo"
@@ -212,7 +214,7 @@ wait_for "C locale: the catalog's wide name as <U+XXXX>" "<U+7FFC><U+306E>"
 no_mojibake "C locale: the catalog is plain ASCII"
 screen_shape "C locale: the catalog"
 keys Escape ':' 'mission start wide' Enter
-wait_for "C locale: the mission's title as <U+XXXX>" "Mission A<U+9577>"
+wait_for "C locale: the mission's line" "Mission wide: 0 of 3 met"
 keys Escape
 wait_gone "C locale: its briefing's page closes" "Esc closes"
 wait_for "C locale: its line, the requirement's id shown too" \
