@@ -96,7 +96,7 @@ fi
 
 # The headless command line, run as a script would.
 fresh_home
-"$here/cli.sh" "$bin" >"$log" 2>&1
+sh "$here/cli.sh" "$bin" >"$log" 2>&1
 cat "$log"
 passed=$((passed + $(grep -c '^\[       OK \] cli:' "$log")))
 failed=$((failed + $(grep -c '^\[  FAILED  \] cli:' "$log")))
@@ -127,10 +127,18 @@ for script in "$here"/tui/*.sh; do
 	locales=C.UTF-8
 	grep -q '^# Locales: both$' "$script" && locales="C.UTF-8 C"
 	for locale in $locales; do
-		TUI_LOCALE=$locale "$script" "$bin" >"$log" 2>&1
+		# Run by sh, whatever the file's mode; a script that reports
+		# nothing at all has failed, not passed.
+		TUI_LOCALE=$locale sh "$script" "$bin" >"$log" 2>&1
 		cat "$log"
-		passed=$((passed + $(grep -c '^\[       OK \] tui:' "$log")))
-		failed=$((failed + $(grep -c '^\[  FAILED  \] tui:' "$log")))
+		p=$(grep -c '^\[       OK \] tui:' "$log")
+		f=$(grep -c '^\[  FAILED  \] tui:' "$log")
+		if [ "$p" -eq 0 ] && [ "$f" -eq 0 ]; then
+			echo "[  FAILED  ] tui: $(basename "$script") reported nothing"
+			f=1
+		fi
+		passed=$((passed + p))
+		failed=$((failed + f))
 	done
 done
 
