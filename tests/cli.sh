@@ -91,6 +91,9 @@ check "simulate a flight" 0 "why it ended" "" -- simulate trainer --duration 30 
 # levelled before it was read.
 check "analyze's JSON has the spanload" 0 '"spanload":' "" -- analyze trainer --json
 check "plot spanload" 0 "o where the stall starts" "" -- plot spanload trainer
+check "plot spanload with the landing flaps" 0 \
+    "With the flaps the stall starts where o meets -" "" -- plot spanload \
+    trainer --flaps landing
 check "the polar's tangent from the origin" 0 \
     ". the line from the origin that touches it: best L/D" "" -- \
     plot polar trainer

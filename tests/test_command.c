@@ -14,12 +14,14 @@
 
 #include "../src/game/command.h"
 #include "../src/game/keys.h"
+#include "../src/game/plots.h"
 #include "../src/game/sensitivity.h"
 #include "../src/game/summary.h"
 #include "../src/mission/mission.h"
 #include "../src/mission/require.h"
 #include "../src/model/design.h"
 #include "../src/model/design_file.h"
+#include "../src/render/plot.h"
 #include "test_util.h"
 
 struct capture {
@@ -614,6 +616,58 @@ static void test_trim_limited_cl_max_is_said(void **state)
 	    "cannot hold the nose up");
 	assert_int_equal(run(*state, "undo"), CMD_OK);
 	assert_null(surface_cue(*state, "C_L,max"));
+}
+
+/* The spanload with the landing flaps, as the wing designer draws it on
+ * a flap's row and `plot spanload --flaps landing` prints it: at the
+ * flapped stall no strip is past its c_l,max and one reaches it (the
+ * critical-section method the figures use, docs/physics.md), the flaps
+ * add lift where they are and raise c_l,max there (Raymer, Aircraft
+ * Design, 6th ed., table 12.2: a slotted flap fully down adds about
+ * 1.3 c'/c to a section's c_l,max; the trainer's 30 degrees, knocked down
+ * as every limit is, at least a third of that), and the clean stall stays
+ * drawn beside it. */
+static void test_spanload_with_the_landing_flaps(void **state)
+{
+	static struct plot clean, flapped;
+	char why[256];
+	double top = -INFINITY;
+	int flapped_strips = 0;
+
+	assert_int_equal(run(*state, "open trainer"), CMD_OK);
+	assert_true(plots_spanload(*state, session_design(*state), false, &clean,
+	    why, sizeof why));
+	assert_true(plots_spanload(*state, session_design(*state), true,
+	    &flapped, why, sizeof why));
+	assert_non_null(strstr(flapped.title, "with the landing flaps (30 deg)"));
+	assert_int_equal(flapped.n_series, 3);
+	assert_int_equal(flapped.series[1].n, clean.series[1].n);
+	for (int i = 0; i < flapped.series[1].n; i++) {
+		double o = flapped.series[1].y[i], limit = flapped.series[2].y[i];
+		assert_true(o <= limit + 1e-9);
+		top = fmax(top, o - limit);
+		/* The clean stall, as the flaps-up plot draws it. */
+		assert_true(fabs(flapped.series[0].y[i] - clean.series[1].y[i]) <
+		    1e-12);
+		/* Where the flap is, its c_l,max above the clean one. */
+		if (flapped.series[2].y[i] > clean.series[2].y[i] + 0.2) {
+			flapped_strips++;
+			assert_true(flapped.series[2].y[i] - clean.series[2].y[i] >
+			    1.3 / 3.0);
+			assert_true(o > flapped.series[0].y[i]);
+		}
+	}
+	assert_true(fabs(top) < 1e-6);
+	/* Panel 1 (2.5 m, flapped over all of it) and a fifth of panel 2,
+	 * outside the fuselage: both sides, more than a quarter of the strips. */
+	assert_true(flapped_strips > flapped.series[1].n / 4);
+	assert_non_null(strstr(flapped.note, "With the flaps the stall starts "
+	    "where o meets -"));
+	assert_non_null(strstr(clean.note, "The stall starts where o meets -"));
+	assert_int_equal(run(*state, "plot spanload --flaps down"), CMD_ERROR);
+	expect_output("--flaps is up, takeoff or landing");
+	assert_int_equal(run(*state, "plot lift --flaps landing"), CMD_ERROR);
+	expect_output("--flaps is for 'plot spanload'");
 }
 
 static void test_design_commands(void **state)
@@ -1919,6 +1973,8 @@ int main(void)
 		cmocka_unit_test_setup_teardown(test_events, setup, teardown),
 		cmocka_unit_test_setup_teardown(
 		    test_the_climb_helper_takes_the_pedals_back, setup, teardown),
+		cmocka_unit_test_setup_teardown(test_spanload_with_the_landing_flaps,
+		    setup, teardown),
 		cmocka_unit_test_setup_teardown(test_trim_limited_cl_max_is_said,
 		    setup, teardown),
 		cmocka_unit_test_setup_teardown(test_design_commands, setup,

@@ -160,35 +160,105 @@ static void power(struct plot_input *in, struct plot *p)
 /* The wing's local c_l along the span at the cruise and where the stall
  * starts, and each strip's c_l,max: the lattice's strips, left tip to
  * right. */
-static void spanload(struct plot_input *in, struct plot *p)
-{
-	const struct airplane_lattice *l = &in->a.lattice;
-	double limits[AIRPLANE_SPAN_STRIPS_MAX];
+/* Which flaps a spanload is drawn with: up, or the conditions' takeoff
+ * or landing setting. */
+enum spanload_flaps { FLAPS_UP, FLAPS_TAKEOFF, FLAPS_LANDING };
 
-	p->title = "Spanload of the wing: local c_l along the span";
+static void spanload(struct plot_input *in, enum spanload_flaps which,
+    struct plot *p)
+{
+	static char title[128];
+	const struct airplane_lattice *l = &in->a.lattice;
+	double limits[AIRPLANE_SPAN_STRIPS_MAX], re_per_m, setting = 0.0, fa;
+	struct stall_onset onset;
+	const char *said = which == FLAPS_LANDING ? "landing" : "takeoff";
+
 	p->x_label = "across the span, left to right (m)";
 	p->y_label = "c_l";
-	if (aero_strip_limits(&in->m, in->f.stall_reynolds / in->f.mac_m, 0.0,
-	    limits) != PHYS_OK)
+	if (which != FLAPS_UP)
+		setting = which == FLAPS_LANDING ? in->c.landing_flap_setting :
+		    in->c.takeoff_flap_setting;
+	if (l->flap_kind == FLAP_NONE)
+		setting = 0.0;
+	if (which == FLAPS_UP) {
+		p->title = "Spanload of the wing: local c_l along the span";
+	} else {
+		snprintf(title, sizeof title, "Spanload of the wing with the %s "
+		    "flaps (%.0f deg%s): local c_l along the span", said,
+		    lift_flap_deflection_rad(l->flap_kind, setting) * 180.0 / M_PI,
+		    l->flap_kind == FLAP_NONE ? ": it has none" : "");
+		p->title = title;
+	}
+	/* The flapped stall comes slower, at a lower Reynolds number. */
+	re_per_m = in->f.stall_reynolds / in->f.mac_m;
+	if (which == FLAPS_LANDING && setting > 0.0 &&
+	    in->f.stall_speed_mps > 0.0 && in->f.stall_speed_flaps_mps > 0.0)
+		re_per_m *= in->f.stall_speed_flaps_mps / in->f.stall_speed_mps;
+	fa = aero_flaps_at(&in->m, setting).angle_rad;
+	if (aero_strip_limits(&in->m, re_per_m, setting, limits) != PHYS_OK ||
+	    (which != FLAPS_UP && aero_stall_onset(&in->m, re_per_m, setting,
+	    &onset) != PHYS_OK))
 		return;
 	p->n_series = 3;
-	p->series[0].name = "at the cruise";
-	p->series[0].mark = '*';
-	p->series[1].name = "where the stall starts";
+	p->series[0].name = which == FLAPS_UP ? "at the cruise" :
+	    "clean stall";
+	p->series[0].mark = which == FLAPS_UP ? '*' : '.';
+	if (which == FLAPS_UP) {
+		p->series[1].name = "where the stall starts";
+		p->series[2].name = "the sections' c_l,max";
+	} else {
+		p->series[1].name = "stall with flaps";
+		p->series[2].name = "c_l,max with flaps";
+	}
 	p->series[1].mark = 'o';
-	p->series[2].name = "the sections' c_l,max";
 	p->series[2].mark = '-';
 	for (int i = 0; i < l->n_strips && i < PLOT_POINTS_MAX; i++) {
 		const struct airplane_lattice_strip *s = &l->strips[i];
+		double clean = s->cl_basic + s->cl_per_cl * in->f.stall_onset.cl;
 		for (int k = 0; k < 3; k++)
 			p->series[k].x[i] = s->y_m;
-		p->series[0].y[i] = s->cl_basic + s->cl_per_cl * in->f.cruise_cl_wing;
-		p->series[1].y[i] = s->cl_basic + s->cl_per_cl *
-		    in->f.stall_onset.cl;
+		p->series[0].y[i] = which == FLAPS_UP ? s->cl_basic + s->cl_per_cl *
+		    in->f.cruise_cl_wing : clean;
+		p->series[1].y[i] = which == FLAPS_UP ? clean :
+		    aero_strip_cl(s, onset.cl, fa);
 		p->series[2].y[i] = limits[i];
 		for (int k = 0; k < 3; k++)
 			p->series[k].n = i + 1;
 	}
+	/* Where o meets -, said: the lesson in words too. */
+	{
+		const struct stall_onset *c = &in->f.stall_onset;
+		char clean[160];
+		snprintf(clean, sizeof clean, "at the %s, %.0f %% of the half-span "
+		    "out, at a wing C_L of %.3f", c->where, 100.0 * c->eta, c->cl);
+		if (which == FLAPS_UP)
+			snprintf(p->note, sizeof p->note, "The stall starts where o "
+			    "meets -: %s.", clean);
+		else
+			snprintf(p->note, sizeof p->note, "With the flaps the stall "
+			    "starts where o meets -: at the %s, %.0f %% of the "
+			    "half-span out, at a wing C_L of %.3f; clean, %s.",
+			    onset.where, 100.0 * onset.eta, onset.cl, clean);
+	}
+}
+
+/* The --flaps word of a spanload: up (none given), takeoff or landing;
+ * false, said, for another. */
+static bool spanload_flaps_of(struct session *s, const struct cmd_call *c,
+    enum spanload_flaps *out)
+{
+	const char *w = cmd_text(c, "flaps");
+
+	*out = FLAPS_UP;
+	if (w == NULL || strcmp(w, "up") == 0)
+		return true;
+	if (strcmp(w, "takeoff") == 0 || strcmp(w, "landing") == 0) {
+		*out = w[0] == 't' ? FLAPS_TAKEOFF : FLAPS_LANDING;
+		return true;
+	}
+	session_errorf(s, "--flaps is up, takeoff or landing (the settings "
+	    "'conditions' holds), got '%s'", w);
+	return false;
 }
 
 /* The lift curve's peak, C_L,max with the elevator neutral, as a point
@@ -213,7 +283,7 @@ static void peak_mark(struct plot *p)
 }
 
 bool plots_spanload(struct session *s, const struct design *d,
-    struct plot *p, char *why, size_t size)
+    bool landing_flaps, struct plot *p, char *why, size_t size)
 {
 	static struct plot_input in;
 
@@ -233,7 +303,7 @@ bool plots_spanload(struct session *s, const struct design *d,
 		snprintf(why, size, "it cannot be trimmed to fly");
 		return false;
 	}
-	spanload(&in, p);
+	spanload(&in, landing_flaps ? FLAPS_LANDING : FLAPS_UP, p);
 	return p->n_series > 0;
 }
 
@@ -540,6 +610,7 @@ enum cmd_status cmd_plot(struct session *s, const struct cmd_call *c)
 	bool flown = strcmp(what, "altitude") == 0 || strcmp(what, "path") == 0 ||
 	    strcmp(what, "airspeed") == 0 || strcmp(what, "alpha") == 0;
 	bool section = strcmp(what, "section") == 0;
+	enum spanload_flaps flaps;
 
 	if (strcmp(what, "polar") != 0 && strcmp(what, "lift") != 0 &&
 	    strcmp(what, "power") != 0 && strcmp(what, "drag") != 0 &&
@@ -549,6 +620,12 @@ enum cmd_status cmd_plot(struct session *s, const struct cmd_call *c)
 		    "or alpha; got '%s'", what);
 		return CMD_ERROR;
 	}
+	if (cmd_given(c, "flaps") && strcmp(what, "spanload") != 0) {
+		session_errorf(s, "--flaps is for 'plot spanload'");
+		return CMD_ERROR;
+	}
+	if (!spanload_flaps_of(s, c, &flaps))
+		return CMD_ERROR;
 	memset(&p, 0, sizeof p);
 	memset(&b, 0, sizeof b);
 	p.x_mark = NAN;
@@ -566,7 +643,7 @@ enum cmd_status cmd_plot(struct session *s, const struct cmd_call *c)
 			else if (strcmp(what, "lift") == 0)
 				lift(&in, &p);
 			else if (strcmp(what, "spanload") == 0)
-				spanload(&in, &p);
+				spanload(&in, flaps, &p);
 			else
 				power(&in, &p);
 			plot_note(s, what, &in, &p);

@@ -120,7 +120,7 @@ static void why_flaps(struct report *r, const struct why_ctx *x)
 	    x->c.landing_flap_setting);
 	struct aero_flaps fl;
 	struct aero_model m;
-	char text[600];
+	char text[800];
 
 	if (x->a.lattice.flap_kind == FLAP_NONE ||
 	    !(x->c.landing_flap_setting > 0.0) ||
@@ -138,7 +138,7 @@ static void why_flaps(struct report *r, const struct why_ctx *x)
 	    "its increment at the reference deflection (DATCOM's k2 k3); the "
 	    "lattice moves lift inboard to them, their sections pitch the nose "
 	    "down and the tail trims it: the airplane's C_L,max goes from %.3f "
-	    "to %.3f",
+	    "to %.3f ('plot spanload --flaps landing' draws where it stalls)",
 	    delta * 180.0 / M_PI, design_flap_name(x->a.lattice.flap_kind),
 	    fl.angle_rad * 180.0 / M_PI, lift_flap_lift_factor(
 	    x->a.lattice.flap_kind, delta), 100.0 * fl.clmax_share,

@@ -190,6 +190,9 @@ static const struct cmd_option plot_options[] = {
 	  "20)" },
 	{ "re", "REYNOLDS", false, 1e4, 1e8, "", "for 'plot section': the "
 	  "Reynolds number (default 3000000)" },
+	{ "flaps", "up|takeoff|landing", true, 0, 0, "", "for 'plot "
+	  "spanload': the flaps at the conditions' takeoff or landing "
+	  "setting, the stall with them beside the clean one (default up)" },
 	FIGURE_CONDITION_OPTIONS,
 	{ NULL, NULL, false, 0, 0, NULL, NULL },
 };

@@ -683,10 +683,15 @@ static void draw_spanload(struct designer *g, WINDOW *w, int y0, int x0,
 	struct grid *grid;
 	char why[256], *row;
 
-	/* The plot's own legend is wider than the column: its marks said in
-	 * the title instead. */
-	tui_cell(g->t, w, y0, x0, cols, "c_l: *cruise ostall -max (L)");
-	if (d == NULL || !plots_spanload(g->t->s, d, &p, why, sizeof why)) {
+	/* On a flap's row, the landing flaps' (`plot spanload --flaps
+	 * landing`). The plot's own legend is wider than the column: its
+	 * marks said in the title instead. */
+	bool flaps = g->sel < g->n_rows && flap_row(&g->rows[g->sel]);
+
+	tui_cell(g->t, w, y0, x0, cols, flaps ? "flaps down: .clean ostall -max" :
+	    "c_l: *cruise ostall -max (L)");
+	if (d == NULL || !plots_spanload(g->t->s, d, flaps, &p, why,
+	    sizeof why)) {
 		tui_cell(g->t, w, y0 + 1, x0, cols, d == NULL ? "no design" : why);
 		return;
 	}

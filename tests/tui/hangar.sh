@@ -142,12 +142,15 @@ wait_for "a flap's slider shows the flaps-down figures it changes" \
 wait_for "...and what its step does to the figure selected in the hangar" \
     "step -0.1: stall speed unchanged"
 keys L
-wait_for "L draws the wing's spanload live in the section's place" \
-    "c_l: \*cruise ostall -max (L)"
+wait_for "L on a flap's row draws the landing flaps' spanload live" \
+    "flaps down: .clean ostall -max"
 wait_for "...its c_l,max line and the stall's o's" "oooo"
+keys Up Up
+wait_for "a row that is not a flap's: the spanload at the cruise" \
+    "c_l: \*cruise ostall -max (L)"
 keys L
 wait_for "L again: the section" "section NACA 2412"
-keys_times 7 Up
+keys_times 5 Up
 wait_for "each with its limits and meaning" "0.05 to 40 m: root to tip"
 keys Right
 wait_for "Right moves the slider a step" "Set the span of 'wing' to 2.6 m"
