@@ -18,7 +18,7 @@
 #include "session.h"
 
 #define CMD_ARGS_MAX 32
-#define CMD_OPTIONS_MAX 12
+#define CMD_OPTIONS_MAX 16
 
 enum cmd_status {
 	CMD_OK,
