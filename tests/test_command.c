@@ -782,8 +782,9 @@ static void test_summary_and_keys(void **state)
 		if (k[i].action != ACT_COMMAND)
 			continue;
 		assert_true(key_command_line(&k[i], &(struct key_context){ .part = "wing",
-		    .figure = "stall", .catalog = "tank-small", .page_w = 74,
-		    .page_h = 16, .control = test_control }, line, sizeof line));
+		    .figure = "stall", .catalog = "tank-small", .view = "side",
+		    .page_w = 74, .page_h = 16, .control = test_control }, line,
+		    sizeof line));
 		sscanf(line, "%63s", first);
 		if (cmd_find(first, err, sizeof err) == NULL)
 			fail_msg("key %s runs '%s': %s", k[i].key, line, err);
@@ -798,6 +799,10 @@ static void test_summary_and_keys(void **state)
 	    &(struct key_context){ .catalog = "tank-small" }, line,
 	    sizeof line));
 	assert_string_equal(line, "add tank-small");
+	/* Enter in the drawing describes the view it shows. */
+	assert_true(key_command_line(key_find(AREA_VIEW, "Enter"),
+	    &(struct key_context){ .view = "front" }, line, sizeof line));
+	assert_string_equal(line, "describe front");
 	assert_true(key_command_line(key_find(AREA_PARTS, "p"),
 	    &(struct key_context){ .part = "wing", .page_w = 74, .page_h = 16 },
 	    line, sizeof line));

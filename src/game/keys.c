@@ -47,7 +47,8 @@ static const struct key_binding bindings[] = {
 	{ AREA_VIEW, "+", ACT_ZOOM_IN, NULL, "zoom in", "zoom" },
 	{ AREA_VIEW, "-", ACT_ZOOM_OUT, NULL, "zoom out", "out" },
 	{ AREA_VIEW, "0", ACT_ZOOM_RESET, NULL, "the whole airplane", "whole" },
-	{ AREA_VIEW, "Enter", ACT_COMMAND, "describe", "the view in words", "describe" },
+	{ AREA_VIEW, "Enter", ACT_COMMAND, "describe %v", "the view in words",
+	  "describe" },
 
 	/* The figures: ask why one is what it is. */
 	{ AREA_FIGURES, "Up", ACT_PREV, NULL, "the figure above", NULL },
@@ -242,7 +243,7 @@ static const char *placeholder_word(char c)
 		{ 'w', "COLUMNS" }, { 'h', "ROWS" }, { 'T', "PERCENT" },
 		{ 'P', "DEGREES" }, { 'B', "DEGREES" }, { 'F', "PERCENT" },
 		{ 'G', "up|down" }, { 'L', "ALTITUDE_M" }, { 'W', "TIMES" },
-		{ 'R', "PERCENT" },
+		{ 'R', "PERCENT" }, { 'v', "top|side|front" },
 	};
 
 	for (size_t i = 0; i < sizeof words / sizeof words[0]; i++)
@@ -268,7 +269,7 @@ bool key_command_line(const struct key_binding *b,
 		char number[16];
 		if (on->named && c[0] == '%' && c[1] != '\0' &&
 		    (strchr(CONTROL_PLACEHOLDERS, c[1]) != NULL ||
-		    strchr("whpfc", c[1]) != NULL)) {
+		    strchr("whpfcv", c[1]) != NULL)) {
 			put = placeholder_word(*++c);
 			if (c[1] == '+' || c[1] == '-')
 				c++;        /* the step is the note's to say */
@@ -290,10 +291,10 @@ bool key_command_line(const struct key_binding *b,
 			snprintf(number, sizeof number, "%d", v);
 			put = number;
 		} else if (c[0] == '%' && (c[1] == 'p' || c[1] == 'f' ||
-		    c[1] == 'c')) {
+		    c[1] == 'c' || c[1] == 'v')) {
 			c++;
 			put = *c == 'p' ? on->part : *c == 'f' ? on->figure :
-			    on->catalog;
+			    *c == 'v' ? on->view : on->catalog;
 			if (put == NULL || put[0] == '\0')
 				return false;
 		} else {

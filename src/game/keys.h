@@ -67,6 +67,7 @@ enum key_action {
  * size of a page for a drawing (0: none). */
 struct key_context {
 	const char *part, *figure, *catalog;
+	const char *view;         /* the drawing's view: top, side or front */
 	int page_w, page_h;
 	/* In a flight: the next value of a control (%T throttle, %P pitch,
 	 * %B bank, %F flaps, %G gear, %L a height to level at, %W warp),

@@ -445,6 +445,7 @@ static void do_binding(struct tui *t, const struct key_binding *b)
 	case ACT_COMMAND:
 		if (!key_command_line(b, &(struct key_context){
 		    .part = selected_part(t), .figure = selected_figure(t),
+		    .view = view_name(t->view),
 		    .page_w = popup_inner_w(t) - 1, .page_h = popup_inner_h(t) - 4 },
 		    line, sizeof line)) {
 			tui_say(t, strstr(b->command, "%f") != NULL ? "That figure has no "

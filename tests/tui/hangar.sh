@@ -85,6 +85,11 @@ keys +
 wait_for "+ zooms in" "zoom 2x"
 keys 0
 wait_for "0 shows the whole airplane again" "zoom 1x"
+keys Enter
+wait_for "Enter in the drawing says the view shown in words" \
+    "side view, described:"
+keys Escape
+wait_gone "...and Esc closes its page" "$H describe side $H"
 
 keys Tab Tab
 wait_for "back in the parts" "> Parts"
