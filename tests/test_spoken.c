@@ -41,6 +41,10 @@ static void test_units_become_words(void **state)
 	    "180 horsepower");
 	expect_spoken("-0.0225 per deg", "-0.0225 per degree");
 	expect_spoken("1 m, 1.0 m, 1 kt", "1 metre, 1.0 metres, 1 knot");
+	/* An axis's unit in brackets after its name. */
+	expect_spoken("distance (m) across, height (ft) up, airspeed (m/s)",
+	    "distance (metres) across, height (feet) up, airspeed (metres per "
+	    "second)");
 }
 
 static void test_exponents_minus_and_degrees(void **state)
@@ -64,6 +68,9 @@ static void test_what_stays(void **state)
 	expect_spoken("Cessna 172S, NACA 2412, C_L,max, V_s = sqrt(2 W / (rho S))",
 	    "Cessna 172S, NACA 2412, C_L,max, V_s = sqrt(2 W / (rho S))");
 	expect_spoken("h + V^2 / (2 g) over 3 mph", "h + V^2 / (2 g) over 3 mph");
+	/* Brackets that hold no unit, or not after a blank. */
+	expect_spoken("the wing(s) (rho S) (W) 'plot path (m)'",
+	    "the wing(s) (rho S) (W) 'plot path (m)'");
 	expect_spoken("", "");
 }
 

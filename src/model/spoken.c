@@ -244,12 +244,45 @@ static char *plain_signs_dup(const char *line)
 	return o.buf;
 }
 
+/* A unit named in brackets after a word, as an axis is labelled
+ * ("height (m)"): its words ("height (metres)"); commands quoted to type
+ * stay as they are. */
+static char *bracket_units_dup(const char *line)
+{
+	struct out o = { NULL, 0, 0 };
+	const char *p = line;
+
+	puts_out(&o, "");
+	while (*p != '\0') {
+		const struct unit_words *u = NULL;
+		if (opens_quote(line, p)) {
+			const char *close = strchr(p + 1, '\'');
+			size_t n = close != NULL ? (size_t)(close - p + 1) : strlen(p);
+			put(&o, p, n);
+			p += n;
+			continue;
+		}
+		if (*p == '(' && p > line && p[-1] == ' ' &&
+		    (u = unit_at(p + 1)) != NULL && p[1 + strlen(u->symbol)] == ')') {
+			puts_out(&o, "(");
+			puts_out(&o, u->plural);
+			puts_out(&o, ")");
+			p += 2 + strlen(u->symbol);
+			continue;
+		}
+		put(&o, p++, 1);
+	}
+	return o.buf;
+}
+
 char *spoken_dup(const char *line)
 {
 	char *plain = plain_signs_dup(line);
-	char *said = spoken_rewrite_dup(plain, say_number, NULL);
+	char *bracketed = bracket_units_dup(plain);
+	char *said = spoken_rewrite_dup(bracketed, say_number, NULL);
 
 	free(plain);
+	free(bracketed);
 	return said;
 }
 
