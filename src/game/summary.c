@@ -174,10 +174,10 @@ int summary_rows_of(struct session *s, const struct design *d,
 		return 0;
 	}
 	/* Where they are found, when it is not sea level on a standard day
-	 * ('conditions'). */
-	if (pc.field_elevation_m != 0.0)
+	 * ('conditions'); a designer says it in its title. */
+	if (set == SUMMARY_HANGAR && pc.field_elevation_m != 0.0)
 		add(s, rows, &n, "field", pc.field_elevation_m, Q_ALTITUDE, NULL);
-	if (pc.isa_offset_k != 0.0) {
+	if (set == SUMMARY_HANGAR && pc.isa_offset_k != 0.0) {
 		char dt[40];
 		report_format_cell(s, pc.isa_offset_k, Q_TEMP_DIFF, dt, sizeof dt);
 		snprintf(add(s, rows, &n, "day", NAN, Q_NUMBER, NULL)->value,

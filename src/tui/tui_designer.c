@@ -835,9 +835,24 @@ static void draw(struct designer *g)
 		    g->n_panels);
 	else if (g->surface)
 		snprintf(panel, sizeof panel, ", all %d panels", g->n_panels);
-	snprintf(title, sizeof title, " %s designer: %s%s%s ", p == NULL ? "Part" :
-	    p->type == PART_FUSELAGE ? "Fuselage" : g->surface ? "Wing" : "Part",
-	    g->id, panel, g->n_done > 0 ? " (changed)" : "");
+	{
+		/* Where its figures are found, when not at sea level on a
+		 * standard day (the hangar's figures name them in rows). */
+		const struct session_conditions *sc = session_conditions(g->copy);
+		char field[48], day[48], at[128] = "";
+		if (sc->field_m != 0.0 || sc->isa_dt_k != 0.0) {
+			report_format_cell(t->s, sc->field_m, Q_ALTITUDE, field,
+			    sizeof field);
+			report_format_cell(t->s, sc->isa_dt_k, Q_TEMP_DIFF, day,
+			    sizeof day);
+			snprintf(at, sizeof at, "; field %s, ISA %s%s", field,
+			    sc->isa_dt_k > 0.0 ? "+" : "", day);
+		}
+		snprintf(title, sizeof title, " %s designer: %s%s%s%s ", p == NULL ?
+		    "Part" : p->type == PART_FUSELAGE ? "Fuselage" : g->surface ?
+		    "Wing" : "Part", g->id, panel, g->n_done > 0 ? " (changed)" : "",
+		    at);
+	}
 	tui_cell(t, g->win, 0, 2, w - 4, title);
 	if (t->ascii)
 		mvwvline(g->win, 1, LEFT_W, '|', h - 4);
@@ -1038,6 +1053,9 @@ void designer_screen(struct tui *t, const char *id)
 	session_set_speech(g.copy, session_speech(t->s));
 	session_set_verbosity(g.copy, 0);
 	session_open_design(g.copy, d, "");
+	/* Its figures at the hangar's conditions (a mission's field and
+	 * day), so the two never disagree. */
+	session_set_conditions(g.copy, session_conditions(t->s));
 	session_set_output(g.copy, on_copy_line, &g);
 	p = part_of(&g);
 	g.surface = (PART_SURFACES & PART_BIT(p->type)) != 0;

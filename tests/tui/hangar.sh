@@ -373,6 +373,25 @@ keys_times 6 Down
 wait_for "the span's range, the mission's first" "the mission: 1 to 5; 0.05 to 40 m"
 stop_server
 
+# A mission at a high, hot field: the designer's figures are found where
+# the hangar's are, and its title says where; the same stall speed in both.
+start
+wait_for "the hangar for a high field" "Parts"
+keys ':' 'mission start hot-and-high' Enter
+wait_for "hot-and-high's briefing" "Esc closes"
+keys Escape
+wait_gone "...closed" "Esc closes"
+wait_for "its field among the hangar's figures" "field *1600 m"
+wait_for "...and its stall speed" "stall speed *[0-9.]* m/s"
+hangar_stall=$(screen_now | sed -n 's/.*stall speed *\([0-9.]*\) m\/s.*/\1/p' |
+    head -n 1)
+keys Down w
+wait_for "the designer names the field and the day" \
+    "designer: wing.*; field 1600 m, ISA +20"
+wait_for "...and gives the hangar's stall speed, $hangar_stall m/s" \
+    "stall speed $hangar_stall m/s"
+stop_server
+
 # --- Half blocks -----------------------------------------------------------
 # With drawing utf8 a designer draws its views in half blocks; ASCII else.
 start
