@@ -670,6 +670,19 @@ static void test_spanload_with_the_landing_flaps(void **state)
 	expect_output("--flaps is for 'plot spanload'");
 }
 
+/* The helper raises the gear once clear of the field only where it folds
+ * away: the trainer's fixed gear is down in the readings after a climb,
+ * as it is in the airplane (and a landing is then on the wheels). */
+static void test_a_fixed_gear_stays_down_under_the_helper(void **state)
+{
+	assert_int_equal(run(*state, "open trainer"), CMD_OK);
+	assert_int_equal(run(*state, "fly"), CMD_OK);
+	assert_int_equal(run(*state, "autopilot level 100"), CMD_OK);
+	assert_int_equal(run(*state, "wait 60"), CMD_OK);
+	assert_int_equal(run(*state, "instruments"), CMD_OK);
+	expect_output("  gear                               down\n");
+}
+
 static void test_design_commands(void **state)
 {
 	(void)state;
@@ -1914,6 +1927,11 @@ static void test_help(void **state)
 	expect_output("  atmosphere ALTITUDE_M  the standard atmosphere at an "
 	    "altitude\n");
 	expect_output("  quit                   leave the game\n");
+	/* Ranges in plain digits, as a refusal gives them. */
+	assert_int_equal(run(*state, "help until"), CMD_OK);
+	expect_output("(0.008333 to 3600 s)");
+	assert_int_equal(run(*state, "help plot"), CMD_OK);
+	expect_output("(10000 to 100000000)");
 	assert_int_equal(run(*state, "help air"), CMD_OK);
 	expect_output("airfoil CODE [OPTION]...\n  Surface coordinates");
 	expect_output("  --points N  how many surface points (default 161) (7 to "
@@ -1980,6 +1998,8 @@ int main(void)
 		    test_the_climb_helper_takes_the_pedals_back, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_spanload_with_the_landing_flaps,
 		    setup, teardown),
+		cmocka_unit_test_setup_teardown(
+		    test_a_fixed_gear_stays_down_under_the_helper, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_trim_limited_cl_max_is_said,
 		    setup, teardown),
 		cmocka_unit_test_setup_teardown(test_design_commands, setup,

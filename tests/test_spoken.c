@@ -41,6 +41,10 @@ static void test_units_become_words(void **state)
 	    "180 horsepower");
 	expect_spoken("-0.0225 per deg", "-0.0225 per degree");
 	expect_spoken("1 m, 1.0 m, 1 kt", "1 metre, 1.0 metres, 1 knot");
+	expect_spoken("692 N/m2, 1.5e-05 m2/s, 0.2737 kg/kWh, 7.6e-08 kg/J, 30 cm",
+	    "692 newtons per square metre, 1.5 times ten to the power minus 5 "
+	    "square metres per second, 0.2737 kilograms per kilowatt hour, 7.6 "
+	    "times ten to the power minus 8 kilograms per joule, 30 centimetres");
 	/* An axis's unit in brackets after its name. */
 	expect_spoken("distance (m) across, height (ft) up, airspeed (m/s)",
 	    "distance (metres) across, height (feet) up, airspeed (metres per "

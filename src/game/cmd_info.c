@@ -2,6 +2,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../model/numbers.h"
 #include "../model/settings.h"
 #include "commands.h"
 #include "keys.h"
@@ -11,10 +12,15 @@
 static void say_options(struct session *s, const struct cmd_option *o)
 {
 	for (; o != NULL && o->name != NULL; o++) {
-		char range[64] = "";
-		if (o->value != NULL && !o->text)
-			snprintf(range, sizeof range, " (%g to %g%s%s)", o->min, o->max,
+		char range[96] = "", lo[32], hi[32];
+		if (o->value != NULL && !o->text) {
+			/* Plain digits, as a refusal gives them: 0.008333, not
+			 * 0.00833333 or 1e+08. */
+			numbers_plain(o->min, 4, lo, sizeof lo);
+			numbers_plain(o->max, 4, hi, sizeof hi);
+			snprintf(range, sizeof range, " (%s to %s%s%s)", lo, hi,
 			    o->unit[0] ? " " : "", o->unit);
+		}
 		session_printf(s, "  --%s%s%s  %s%s", o->name, o->value ? " " : "",
 		    o->value ? o->value : "", o->help, range);
 	}

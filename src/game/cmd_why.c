@@ -1564,7 +1564,7 @@ static const struct term glossary[] = {
 	  "and slows, dives and speeds up, trading height for speed. "
 	  "Lanchester found its period, pi sqrt(2) V / g ('why phugoid')." },
 	{ "pitch ratio", "How far a propeller's blade would screw forward "
-	  "in one turn, over its diameter: a 76 in propeller of 60 in of "
+	  "in one turn, over its diameter: a 76-inch propeller of 60 inches of "
 	  "pitch has 0.79. More pitch absorbs more power and works best "
 	  "faster." },
 	{ "propeller efficiency", "Thrust times airspeed over shaft power: the "

@@ -45,7 +45,10 @@ void pilot_fly(struct flight_sim *sim, const struct pilot_plan *plan)
 		return;
 	}
 	c->throttle = plan->climb_throttle;
-	c->gear_down = height < PILOT_CLEAR_HEIGHT_M;
+	/* The gear comes up once clear, where it folds away: a fixed gear
+	 * stays down, and says so. */
+	c->gear_down = height < PILOT_CLEAR_HEIGHT_M ||
+	    !airplane_gear_retracts(&sim->def);
 	/* The takeoff flaps come up with the gear, if the plan says so (the
 	 * player's flaps are the player's). */
 	if (plan->flaps_up_when_clear && height >= PILOT_CLEAR_HEIGHT_M)

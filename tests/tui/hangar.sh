@@ -247,7 +247,7 @@ wait_for "a mission over unsaved changes warns first" \
     "has changes that are not saved"
 keys ':'
 keys 'mission start stubby-wing' Enter
-wait_for "a mission's briefing opens as a page" "T.B.D.: Welcome to Quality Assurance"
+wait_for "a mission's briefing opens as a page" "T.B.D.: Your predecessor left in a hurry"
 keys Escape
 wait_for "the mission line says how it stands, live" "0 of 3 met, not yet 'glide'"
 keys ':'
