@@ -842,6 +842,11 @@ static void test_written_texts_in_units(void **state)
 	assert_int_equal(run(s, "mission requirements"), CMD_OK);
 	expect_output("needs at most 54.4 kt");
 	expect_output("needs at most 1115 ft");
+	/* show gives each value as the design holds it and in the player's
+	 * units: 99.57 kg is 219.5 lb, 2.5 m is 8.2 ft. */
+	assert_int_equal(run(s, "show wing"), CMD_OK);
+	expect_output("99.57 kg (219.5 lb) (0 to 100000)");
+	expect_output("2.5 m (8.2 ft) (0.05 to 40)");
 	/* A change gives the value as typed and in the player's units. */
 	assert_int_equal(run(s, "set wing span_m 3 --panel 2"), CMD_OK);
 	expect_output("to 3 m (9.8 ft; it was 2.2); its mass follows its area, "

@@ -1243,6 +1243,22 @@ enum cmd_status cmd_set(struct session *s, const struct cmd_call *c)
 	return change(s, &d, what);
 }
 
+
+/* A parameter's value as the design holds it (its key's unit, "2.5 m"),
+ * in the player's units beside it where they differ ("2.5 m (8.2 ft)"),
+ * then its range. */
+static void shown_param(struct session *s, const struct design_param *q,
+    double value, char *buf, size_t size)
+{
+	char pair[96], four[32];
+
+	/* Four figures, as the design's values have always been shown. */
+	snprintf(four, sizeof four, "%.4g", value);
+	report_typed_pair(s, strtod(four, NULL), q->unit, false, pair,
+	    sizeof pair);
+	snprintf(buf, size, "%s (%g to %g)", pair, q->min, q->max);
+}
+
 enum cmd_status cmd_show(struct session *s, const struct cmd_call *c)
 {
 	const struct design *d = open_or_say(s);
@@ -1272,9 +1288,7 @@ enum cmd_status cmd_show(struct session *s, const struct cmd_call *c)
 		if (!design_param_applies(q, p) || (only && q != row))
 			continue;
 		if (q->scope == PARAM_PART) {
-			snprintf(v, sizeof v, "%.4g%s%s (%g to %g)",
-			    design_param_get(q, p), q->unit[0] ? " " : "", q->unit,
-			    q->min, q->max);
+			shown_param(s, q, design_param_get(q, p), v, sizeof v);
 			snprintf(label, sizeof label, "%s (%s)", q->label, q->key);
 			report_note(r, label, v);
 		} else {
@@ -1283,9 +1297,8 @@ enum cmd_status cmd_show(struct session *s, const struct cmd_call *c)
 					if (!p->asymmetric && side == SIDE_LEFT &&
 					    p->type != PART_VTAIL)
 						continue;
-					snprintf(v, sizeof v, "%.4g%s%s (%g to %g)",
-					    design_param_get(q, &p->panels[side][j]),
-					    q->unit[0] ? " " : "", q->unit, q->min, q->max);
+					shown_param(s, q, design_param_get(q,
+					    &p->panels[side][j]), v, sizeof v);
 					snprintf(label, sizeof label, "%spanel %d %s (%s)",
 					    p->asymmetric ? (side ? "right " : "left ") : "",
 					    j + 1, q->label, q->key);
