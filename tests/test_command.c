@@ -915,6 +915,40 @@ static void test_mission_judged_in_flight(void **state)
  * change itself, each breach, with what it breaks; undoing it says so. A
  * wing's mass that follows its span is not a change of its own: the
  * breach names the span, and the budget counts the span once. */
+/* Every breach of what a mission allows is listed where the rules are
+ * judged, once each: two on the wing (a span the mission does not
+ * allow, a twist on a panel it does not let change) and one on the
+ * tailplane; a symmetric wing's mirrored left side is not a second. */
+static void test_every_breach_listed_once(void **state)
+{
+	static const char *const breaches[] = {
+		"Warning: only some of 'wing' may change here, not its span_m\n",
+		"Warning: only panel 2 of 'wing' may change here, not panel 1 (its "
+		    "twist_deg was)\n",
+		"Warning: 'htail' may not be changed in this mission (its span_m "
+		    "was)\n",
+	};
+	const char *commands[] = { "mission requirements", "mission submit" };
+
+	assert_int_equal(run(*state, "mission start tip-stall"), CMD_OK);
+	assert_int_equal(run(*state, "set wing span_m 3.5 --panel 2"), CMD_OK);
+	assert_int_equal(run(*state, "set htail span_m 2"), CMD_OK);
+	assert_int_equal(run(*state, "set wing twist_deg -3 --panel 1"), CMD_OK);
+	for (int c = 0; c < 2; c++) {
+		int warnings = 0;
+		run(*state, commands[c]);
+		for (int i = 0; i < 3; i++) {
+			const char *at = strstr(out.text, breaches[i]);
+			assert_non_null(at);
+			assert_null(strstr(at + 1, breaches[i]));
+		}
+		for (const char *p = out.text; (p = strstr(p, "Warning: ")) != NULL;
+		    p++)
+			warnings++;
+		assert_int_equal(warnings, 3);
+	}
+}
+
 static void test_the_rules_as_they_happen(void **state)
 {
 	struct session *s = *state;
@@ -2003,6 +2037,8 @@ int main(void)
 		    test_the_climb_helper_takes_the_pedals_back, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_spanload_with_the_landing_flaps,
 		    setup, teardown),
+		cmocka_unit_test_setup_teardown(test_every_breach_listed_once, setup,
+		    teardown),
 		cmocka_unit_test_setup_teardown(
 		    test_a_fixed_gear_stays_down_under_the_helper, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_trim_limited_cl_max_is_said,

@@ -520,8 +520,14 @@ static void report_budget(struct report *r, const struct mission *m,
 	}
 }
 
+static void warn_breach(void *user, const char *why)
+{
+	report_warning(user, "%s", why);
+}
+
 /* Whether design d keeps to the mission's allowed changes and budget,
- * said in the report with the reason (also left in why) when it does not. */
+ * said in the report with every breach (the first also left in why)
+ * when it does not. */
 static bool report_fairness(struct report *r, const struct mission *m,
     const struct design *d, char *why, size_t size)
 {
@@ -530,7 +536,7 @@ static bool report_fairness(struct report *r, const struct mission *m,
 	report_budget(r, m, d);
 	report_bool(r, "within_allowed_changes", "within the allowed changes",
 	    fair);
-	if (!fair)
+	if (!fair && mission_breaches(m, d, warn_breach, r) == 0)
 		report_warning(r, "%s", why);
 	return fair;
 }

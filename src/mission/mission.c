@@ -970,35 +970,6 @@ static bool panel_param_ok(const struct mission *m, const char *id, int k,
 	return param_ok(a, key, v, id, why, size);
 }
 
-static bool panels_ok(const struct mission *m, const struct design_part *s,
-    const struct design_part *p, char *why, size_t size)
-{
-	size_t n;
-	const struct design_param *t = design_params(&n);
-
-	for (int side = 0; side < 2; side++) {
-		if (s->n_panels[side] != p->n_panels[side])
-			return param_ok(allowance_of(m, p->id, 0, "panels"), "panels",
-			    (double)p->n_panels[side], p->id, why, size);
-		for (int k = 0; k < p->n_panels[side]; k++) {
-			const struct design_panel *x = &s->panels[side][k];
-			const struct design_panel *y = &p->panels[side][k];
-			for (size_t i = 0; i < n; i++)
-				if (t[i].scope == PARAM_PANEL &&
-				    design_param_get(&t[i], x) != design_param_get(&t[i], y) &&
-				    !panel_param_ok(m, p->id, k, t[i].key,
-				    design_param_get(&t[i], y), why, size))
-					return false;
-			if (strcmp(x->naca, y->naca) != 0 &&
-			    !panel_param_ok(m, p->id, k, "naca", 0.0, why, size))
-				return false;
-			if (x->flap != y->flap && !panel_param_ok(m, p->id, k, "flap",
-			    0.0, why, size))
-				return false;
-		}
-	}
-	return true;
-}
 
 
 static double choice_of(const struct design_part *p, size_t k)
@@ -1193,6 +1164,48 @@ static void breach(struct breaches *b, const char *why)
 		b->each(b->user, why);
 }
 
+/* Each change of p's panels from s's that mission m does not allow, said
+ * to b: every one, not only the first. */
+static void panel_breaches(const struct mission *m,
+    const struct design_part *s, const struct design_part *p,
+    struct breaches *b)
+{
+	size_t n;
+	const struct design_param *t = design_params(&n);
+	char why[512];
+
+	for (int side = 0; side < 2; side++) {
+		/* A symmetric part's left side mirrors its right: its changes
+		 * are said once. */
+		if (side == SIDE_LEFT && !p->asymmetric && !s->asymmetric &&
+		    p->type != PART_VTAIL && s->n_panels[SIDE_RIGHT] ==
+		    p->n_panels[SIDE_RIGHT])
+			continue;
+		if (s->n_panels[side] != p->n_panels[side]) {
+			if (!param_ok(allowance_of(m, p->id, 0, "panels"), "panels",
+			    (double)p->n_panels[side], p->id, why, sizeof why))
+				breach(b, why);
+			continue;
+		}
+		for (int k = 0; k < p->n_panels[side]; k++) {
+			const struct design_panel *x = &s->panels[side][k];
+			const struct design_panel *y = &p->panels[side][k];
+			for (size_t i = 0; i < n; i++)
+				if (t[i].scope == PARAM_PANEL &&
+				    design_param_get(&t[i], x) != design_param_get(&t[i], y) &&
+				    !panel_param_ok(m, p->id, k, t[i].key,
+				    design_param_get(&t[i], y), why, sizeof why))
+					breach(b, why);
+			if (strcmp(x->naca, y->naca) != 0 &&
+			    !panel_param_ok(m, p->id, k, "naca", 0.0, why, sizeof why))
+				breach(b, why);
+			if (x->flap != y->flap && !panel_param_ok(m, p->id, k, "flap",
+			    0.0, why, sizeof why))
+				breach(b, why);
+		}
+	}
+}
+
 /* Whether how d is flown for its figures is the start's. */
 static void operations_breaches(const struct design *s, const struct design *d,
     struct breaches *b)
@@ -1237,9 +1250,8 @@ static void part_breaches(const struct mission *m,
 	}
 	/* Panels first: a mass that only followed the area is not a change
 	 * of its own (design_mass_follows_area()). */
-	if ((PART_SURFACES & PART_BIT(p->type)) &&
-	    !panels_ok(m, s, p, why, sizeof why))
-		breach(b, why);
+	if (PART_SURFACES & PART_BIT(p->type))
+		panel_breaches(m, s, p, b);
 	for (size_t k = 0; k < n; k++)
 		if (param_changed(&t[k], s, p) && !param_ok(allowance_of(m, p->id,
 		    0, t[k].key), t[k].key, design_param_get(&t[k], p), p->id, why,
