@@ -812,6 +812,18 @@ static void test_summary_and_keys(void **state)
 	    &(struct key_context){ .catalog = "tank-small" }, line,
 	    sizeof line));
 	assert_string_equal(line, "add tank-small");
+	/* In the full-screen face a command quoted to type is typed at ':';
+	 * a quote that is not a command, or a line about ':' itself, stays. */
+	{
+		char *k = keys_typed_dup("'undo' takes it back; 'why takeoff' shows "
+		    "it; 'takeoff' is a figure, 'm' a key, the customer's 'save'");
+		assert_string_equal(k, "':undo' takes it back; ':why takeoff' shows "
+		    "it; 'takeoff' is a figure, 'm' a key, the customer's ':save'");
+		free(k);
+		k = keys_typed_dup("Type ':' then 'design'.");
+		assert_string_equal(k, "Type ':' then 'design'.");
+		free(k);
+	}
 	/* Enter in the drawing describes the view it shows. */
 	assert_true(key_command_line(key_find(AREA_VIEW, "Enter"),
 	    &(struct key_context){ .view = "front" }, line, sizeof line));

@@ -1231,10 +1231,15 @@ enum cmd_status cmd_set(struct session *s, const struct cmd_call *c)
 		snprintf(was, sizeof was, "%.4g", design_param_get(row,
 		    &p->panels[s1][p0]));
 		if (design_set_panels(p, row, s0, s1, p0, p1, v)) {
+			/* A mission's budget counts the player's changes, not what
+			 * the game changes by itself: said where one counts. */
+			const struct mission *m = session_mission(s);
 			report_format_in(s, p->mass_kg, Q_MASS, mass, sizeof mass);
 			snprintf(what, sizeof what, "Set the %s of '%s' to %s (%sit "
-			    "was %s); its mass follows its area, now %s.",
-			    row->label, p->id, typed, other, was, mass);
+			    "was %s); its mass follows its area, now %s%s.",
+			    row->label, p->id, typed, other, was, mass, m != NULL &&
+			    m->budget_changes >= 0 ? ", which the mission's budget does "
+			    "not count as a change" : "");
 			return change(s, &d, what);
 		}
 	}

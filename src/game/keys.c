@@ -6,6 +6,9 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../model/xalloc.h"
+#include "command.h"
+
 static const struct key_binding bindings[] = {
 	/* The parts list: pick a part, then move, turn, edit or remove it. */
 	{ AREA_PARTS, "Up", ACT_PREV, NULL, "the part above", NULL },
@@ -307,4 +310,40 @@ bool key_command_line(const struct key_binding *b,
 	}
 	buf[used] = '\0';
 	return true;
+}
+
+/* Whether the n bytes at word are a command's name, in full. */
+static bool is_command_name(const char *word, size_t n)
+{
+	size_t count;
+	const struct cmd_entry *t = cmd_table(&count);
+
+	for (size_t i = 0; i < count; i++)
+		if (strlen(t[i].name) == n && strncmp(t[i].name, word, n) == 0)
+			return true;
+	return false;
+}
+
+char *keys_typed_dup(const char *line)
+{
+	size_t n = 0;
+	char *out = xcalloc(2 * strlen(line) + 1, 1);
+	/* A line that speaks of the ':' key itself says how to type. */
+	bool said = strstr(line, "':'") != NULL;
+
+	for (const char *p = line; *p != '\0' && said; p++)
+		out[n++] = *p;
+	for (const char *p = line; *p != '\0' && !said; p++) {
+		out[n++] = *p;
+		/* A quote opens after nothing, a blank or a bracket, as
+		 * spoken.h's do; one typed at ':' already is left. */
+		if (*p == '\'' && (p == line || p[-1] == ' ' || p[-1] == '(') &&
+		    p[1] != ':') {
+			size_t w = strcspn(p + 1, " '");
+			if (w > 0 && is_command_name(p + 1, w))
+				out[n++] = ':';
+		}
+	}
+	out[n] = '\0';
+	return out;
 }

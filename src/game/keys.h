@@ -106,4 +106,11 @@ const struct key_binding *key_find(enum key_area area, const char *key);
 bool key_command_line(const struct key_binding *b,
     const struct key_context *on, char *buf, size_t size);
 
+/* line with each command quoted to type ('why takeoff') as the
+ * full-screen face takes it, after ':' (':why takeoff'); a quote whose
+ * first word is not a command's name in full is left, and so is a line
+ * that speaks of the ':' key itself ("type ':' then 'design'"). Newly
+ * allocated (free it). */
+char *keys_typed_dup(const char *line);
+
 #endif

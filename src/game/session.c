@@ -15,6 +15,7 @@
 #include "../model/xalloc.h"
 #include "../mission/mission.h"
 #include "flightrun.h"
+#include "keys.h"
 #include "report.h"
 
 #define UNDO_MAX 32
@@ -274,6 +275,12 @@ static void emit(struct session *s, enum session_line kind, const char *line,
 	char *shown = sanitize_dup(line, json ? SANITIZE_TABS :
 	    s->charset_utf8 ? 0 : SANITIZE_ASCII);
 
+	if (s->full_screen && !json && !data) {
+		/* A command to type is typed at ':' there, whoever quotes it. */
+		char *keys = keys_typed_dup(shown);
+		free(shown);
+		shown = keys;
+	}
 	if (s->speech && !json && !data) {
 		/* Whatever wrote the line, a screen reader hears no symbol. */
 		char *said = spoken_dup(shown);

@@ -431,22 +431,29 @@ static void draw_path(struct flight_ui *f, const struct flight_run *r,
     int y0, int x0, int rows, int cols)
 {
 	static struct plot p;
+	static char x_label[32], y_label[32];
 	struct grid *g = grid_create(cols, rows);
 	char *row = malloc((size_t)cols + 1);
 	int n = r->n_samples, from = n > PLOT_POINTS_MAX ? n - PLOT_POINTS_MAX : 0;
+	/* In the player's units, as the gauges beside it are. */
+	const char *x_unit, *y_unit;
+	double fx = report_factor_in(f->t->s, Q_LENGTH, &x_unit);
+	double fy = report_factor_in(f->t->s, Q_ALTITUDE, &y_unit);
 
 	memset(&p, 0, sizeof p);
 	p.x_mark = NAN;
-	p.x_label = "distance (m)";
-	p.y_label = "height (m)";
-	p.x_span_min = 100.0;     /* the runway's first metres at a sane scale */
-	p.y_span_min = 10.0;
+	snprintf(x_label, sizeof x_label, "distance (%s)", x_unit);
+	snprintf(y_label, sizeof y_label, "height (%s)", y_unit);
+	p.x_label = x_label;
+	p.y_label = y_label;
+	p.x_span_min = 100.0 * fx;  /* the runway's first metres at a sane scale */
+	p.y_span_min = 10.0 * fy;
 	p.n_series = 1;
 	p.series[0].name = "path";
 	p.series[0].mark = '*';
 	for (int i = from; i < n; i++) {
-		p.series[0].x[p.series[0].n] = r->x_m[i];
-		p.series[0].y[p.series[0].n++] = r->height_m[i];
+		p.series[0].x[p.series[0].n] = r->x_m[i] * fx;
+		p.series[0].y[p.series[0].n++] = r->height_m[i] * fy;
 	}
 	mvwprintw(f->win, y0, x0, "the path from the side");
 	if (p.series[0].n >= 2 && row != NULL) {

@@ -110,7 +110,7 @@ keys t Down Down Down Down Down
 wait_for "flying again" "Flight: Trainer"
 keys C-c
 wait_for "Ctrl-C leaves the flight, and the game asks about the change" \
-    "'quit' again"
+    "':quit' again"
 keys q
 wait_for "then q leaves" "rbt ended: 0"
 stop_server
@@ -124,4 +124,17 @@ wait_for "flying on a vt100" "Flight: Trainer"
 keys PPage PPage
 wait_for "PgUp opens the throttle on a vt100" "throttle   20 %"
 wait_for "...and the flight goes on" "Flight: Trainer"
+stop_server
+
+# In aviation units the path beside the gauges is in feet, as they are.
+start
+wait_for "a hangar for aviation units" "Remove Before Takeoff - hangar"
+keys ':' 'units aviation' Enter ':' 'open trainer' Enter t Down Down Down \
+    Down Down
+wait_for "flying in aviation units" "Flight: Trainer"
+keys_times 10 PPage
+keys w w w
+wait_for "...it lifts off" "lift-off at"
+wait_for "the path's height in feet" "height (ft)"
+wait_gone "...and no metres on its axes" "(m)"
 exit 0
