@@ -327,13 +327,13 @@ static bool is_command_name(const char *word, size_t n)
 char *keys_typed_dup(const char *line)
 {
 	size_t n = 0;
-	char *out = xcalloc(2 * strlen(line) + 1, 1);
-	/* A line that speaks of the ':' key itself says how to type. */
-	bool said = strstr(line, "':'") != NULL;
+	char *out;
 
-	for (const char *p = line; *p != '\0' && said; p++)
-		out[n++] = *p;
-	for (const char *p = line; *p != '\0' && !said; p++) {
+	/* A line that speaks of the ':' key itself says how to type. */
+	if (strstr(line, "':'") != NULL)
+		return xstrdup(line);
+	out = xcalloc(2 * strlen(line) + 1, 1);
+	for (const char *p = line; *p != '\0'; p++) {
 		out[n++] = *p;
 		/* A quote opens after nothing, a blank or a bracket, as
 		 * spoken.h's do; one typed at ':' already is left. */

@@ -1178,8 +1178,7 @@ static void panel_breaches(const struct mission *m,
 		/* A symmetric part's left side mirrors its right: its changes
 		 * are said once. */
 		if (side == SIDE_LEFT && !p->asymmetric && !s->asymmetric &&
-		    p->type != PART_VTAIL && s->n_panels[SIDE_RIGHT] ==
-		    p->n_panels[SIDE_RIGHT])
+		    p->type != PART_VTAIL)
 			continue;
 		if (s->n_panels[side] != p->n_panels[side]) {
 			if (!param_ok(allowance_of(m, p->id, 0, "panels"), "panels",
