@@ -815,14 +815,16 @@ static void test_summary_and_keys(void **state)
 	/* In the full-screen face a command quoted to type is typed at ':';
 	 * a quote that is not a command, or a line about ':' itself, stays. */
 	{
-		char *k = keys_typed_dup("'undo' takes it back; 'why takeoff' shows "
-		    "it; 'takeoff' is a figure, 'm' a key, the customer's 'save'");
-		assert_string_equal(k, "':undo' takes it back; ':why takeoff' shows "
-		    "it; 'takeoff' is a figure, 'm' a key, the customer's ':save'");
-		free(k);
-		k = keys_typed_dup("Type ':' then 'design'.");
-		assert_string_equal(k, "Type ':' then 'design'.");
-		free(k);
+		char *typed = keys_typed_dup("'undo' takes it back; 'why takeoff' "
+		    "shows it; 'takeoff' is a figure, 'm' a key, the customer's "
+		    "'save'");
+		assert_string_equal(typed, "':undo' takes it back; ':why takeoff' "
+		    "shows it; 'takeoff' is a figure, 'm' a key, the customer's "
+		    "':save'");
+		free(typed);
+		typed = keys_typed_dup("Type ':' then 'design'.");
+		assert_string_equal(typed, "Type ':' then 'design'.");
+		free(typed);
 	}
 	/* Enter in the drawing describes the view it shows. */
 	assert_true(key_command_line(key_find(AREA_VIEW, "Enter"),
