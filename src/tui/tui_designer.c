@@ -821,7 +821,7 @@ static void draw(struct designer *g)
 	const struct design_part *p = part_of(g);
 	int h = t->h, w = t->w, right = w - LEFT_W - 1;
 	int list_h = h - 10 - ABOUT_ROWS;
-	char title[160], panel[40] = "";
+	char title[DESIGN_ID_SIZE + 256], panel[40] = "";
 
 	if (t->too_small) {
 		tui_draw_too_small(t, g->win, "(the designer waits, changes kept: "
