@@ -117,20 +117,6 @@ screen_shape() {
 	fi
 }
 
-# no_mojibake NAME: only ASCII on the screen, and none of the "~T~B"
-# curses writes for bytes it cannot show in the locale (the game itself
-# never writes a '~').
-no_mojibake() {
-	t capture-pane -p -t game >"$tmp/screen"
-	n=$(LC_ALL=C tr -d '\n -~' <"$tmp/screen" | wc -c)
-	m=$(LC_ALL=C grep -c '~[@-_]' "$tmp/screen")
-	if [ "$n" -eq 0 ] && [ "$m" -eq 0 ]; then
-		ok "$1"
-	else
-		bad "$1 ($n bytes that are not ASCII, $m lines with curses' ~X)"
-	fi
-}
-
 # --- A UTF-8 locale: the words drawn, cut by their columns ------------------
 side='│' top='[┌┐]' bottom='[└┘]'
 mkdir -p "$tmp/home/d/rbt"
