@@ -69,7 +69,7 @@ enum cmd_status cmd_mission_begin(struct session *s, const char *id);
 
 /* cmd_conditions.c */
 #define CONDITIONS_USAGE "[field M|isa-dt K|wind V [FROM_DEG]|alt M|" \
-	"mass design|max|KG|takeoff-flaps DEG|landing-flaps DEG|reset]"
+	"mass MASS|takeoff-flaps DEG|landing-flaps DEG|reset]"
 enum cmd_status cmd_conditions(struct session *s, const struct cmd_call *c);
 /* The conditions of d's figures: the design's operations, then the
  * session's conditions over them. */
